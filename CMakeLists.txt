@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(siftvs
+  VERSION 0.1.0
+  DESCRIPTION "Decoupled visual servoing with weighted moments of SIFT features, for ViSP"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SIFTVS_BUILD_SIM        "Build the MuJoCo/OSMesa simulator (siftvs::sim)"       ON)
+option(SIFTVS_BUILD_PERCEPTION "Build the SIFT perception library (siftvs::perception)" ON)
+option(SIFTVS_BUILD_APPS       "Build the headless command-line programs"               ON)
+option(SIFTVS_BUILD_TESTS      "Build the GoogleTest suite (ctest)"                     ON)
+option(SIFTVS_BUILD_BENCHMARKS "Build the Google Benchmark programs"                    ON)
+option(SIFTVS_BUILD_EXAMPLES   "Build the examples in-tree"                             ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(siftvsWarnings)
+
+# ViSP's config imports non-namespaced targets; the Debian multiarch include directory is only
+# reachable through VISP_INCLUDE_DIRS (see docs), so both are used.
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(src/features)
+if(SIFTVS_BUILD_SIM)
+  add_subdirectory(src/sim)
+endif()
+if(SIFTVS_BUILD_PERCEPTION)
+  add_subdirectory(src/perception)
+endif()
+if(SIFTVS_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(SIFTVS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SIFTVS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+include(siftvsPackaging)

@@ -1,0 +1,8 @@
+find_package(CLI11 2 REQUIRED)
+add_subdirectory(siftvs_demo)
+if(SIFTVS_BUILD_SIM)
+  add_subdirectory(siftvs_render)
+endif()
+if(SIFTVS_BUILD_SIM AND SIFTVS_BUILD_PERCEPTION AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/siftvs_servo/CMakeLists.txt")
+  add_subdirectory(siftvs_servo)
+endif()

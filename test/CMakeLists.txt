@@ -1,0 +1,22 @@
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+# siftvs_add_gtest(<name> SOURCES ... LIBS ...): one test executable, its tests registered with ctest.
+function(siftvs_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  siftvs_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
+endfunction()
+
+add_subdirectory(features)
+if(SIFTVS_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
+if(SIFTVS_BUILD_PERCEPTION)
+  add_subdirectory(perception)
+endif()
+if(SIFTVS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_subdirectory(features)
+if(SIFTVS_BUILD_SIM)
+  add_subdirectory(sim)
+endif()
