@@ -1,6 +1,18 @@
 # siftvs::features: the SIFT-moment visual features, the MomentServo facade and the synthetic scene.
 add_library(siftvs_features
+  AlignedCorrespondences.cpp
+  CorrespondenceChecks.cpp
+  FeatureLineDistortion.cpp
+  FeatureMeanOrientation.cpp
+  FeatureMeanScale.cpp
+  FeatureWeightedCentroid.cpp
   KeyPointConversion.cpp
+  KeypointKinematics.cpp
+  LineDistortionMoments.cpp
+  MomentServo.cpp
+  SiftFeature.cpp
+  SyntheticScene.cpp
+  WeightedCentroidAxis.cpp
 )
 add_library(siftvs::features ALIAS siftvs_features)
 set_target_properties(siftvs_features PROPERTIES

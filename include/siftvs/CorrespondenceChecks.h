@@ -1,0 +1,42 @@
+/*!
+  \file CorrespondenceChecks.h
+  \brief Input validation shared by every feature: counts, finite values, positive scales, spread.
+*/
+#ifndef SIFTVS_CORRESPONDENCECHECKS_H
+#define SIFTVS_CORRESPONDENCECHECKS_H
+
+#include <cstddef>
+#include <string>
+
+#include <siftvs/AlignedCorrespondences.h>
+#include <siftvs/PlaneDepth.h>
+#include <siftvs/SiftPoint.h>
+
+namespace siftvs
+{
+
+/*!
+  \brief Throws unless \p c has at least \p minCount entries, every field finite and every scale > 0.
+  \param who name of the caller, put at the start of the message.
+  \throw siftvs::Exception TooFewCorrespondences or InvalidValue.
+*/
+void checkCorrespondences(const Correspondences &c, std::size_t minCount, const std::string &who);
+
+/*!
+  \brief Throws unless the plane gives a finite, positive depth at every current point.
+  \throw siftvs::Exception InvalidValue.
+*/
+void checkDepth(const Correspondences &c, const PlaneDepth &depth, const std::string &who);
+
+/*!
+  \brief Throws when the current points are coincident or collinear.
+
+  The 2x2 covariance of the (de-rotated: the same eigenvalues) current points, normalized units, must have a largest eigenvalue above
+  \f$ (10^{-6})^2 \f$ and a ratio smallest/largest above \p minEigenRatio.
+  \throw siftvs::Exception DegeneratePointSet.
+*/
+void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, const std::string &who);
+
+} // namespace siftvs
+
+#endif

@@ -1,0 +1,66 @@
+/*!
+  \file FeatureMeanScale.h
+  \brief f_z: the mean keypoint scale (paper eq. 2), for translation along the optical axis.
+*/
+#ifndef SIFTVS_FEATUREMEANSCALE_H
+#define SIFTVS_FEATUREMEANSCALE_H
+
+#include <siftvs/SiftFeature.h>
+
+namespace siftvs
+{
+
+//! What f_z averages.
+enum class ScaleMode
+{
+  Mean,   //!< \f$ f_z = \frac1n\sum\sigma_i \f$ (the paper); \f$ \partial f_z/\partial v_z = \bar\sigma/Z \f$
+  LogMean //!< \f$ f_z = \frac1n\sum\ln\sigma_i \f$; \f$ \partial f_z/\partial v_z = 1/Z \f$, whatever the scales
+};
+
+/*!
+  \brief Mean scale \f$ f_z \f$ (dim 1; normalized units, or their log).
+
+  Current \f$ s = \frac1n\sum_i \sigma_i \f$, desired \f$ s^* = \frac1n\sum_i\hat\sigma_i \f$ over the
+  same correspondences. With the blob model \f$ \sigma = S/Z \f$ (KeypointKinematics):
+  \f$ L = \frac1n\sum_i \sigma_i\,[0,\ 0,\ \rho_i,\ y_i,\ -x_i,\ 0] \f$ (Mean) or the same without the
+  factor \f$ \sigma_i \f$ (LogMean). Moving towards the target (v_z > 0) increases the scales.
+*/
+class FeatureMeanScale : public SiftFeature
+{
+public:
+  //! A zero feature of dimension 1 averaging as \p mode.
+  explicit FeatureMeanScale(ScaleMode mode = ScaleMode::Mean);
+
+  //! Builds s and its desired pair. \throw siftvs::Exception as AlignedCorrespondences.
+  void buildFrom(const AlignedCorrespondences &aligned, FeatureMeanScale &desired);
+  //! Prepares \p correspondences with \p depth (current camera frame), then builds s and \p desired.
+  void buildFrom(const Correspondences &correspondences, const PlaneDepth &depth, FeatureMeanScale &desired);
+
+  //! Mean scale (normalized) or mean log-scale.
+  double get_z() const { return s[0]; }
+  //! Averaging mode.
+  ScaleMode mode() const { return m_mode; }
+  //! Selector of the only row.
+  static unsigned int selectZ() { return FEATURE_LINE[0]; }
+
+  void init() override;
+  vpMatrix interaction(unsigned int select = FEATURE_ALL) override;
+  void print(unsigned int select = FEATURE_ALL) const override;
+  //! Draws a circle at the principal point whose diameter is the mean scale.
+  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  //! Draws a circle at the principal point whose diameter is the mean scale.
+  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  FeatureMeanScale *duplicate() const override;
+
+private:
+  //! Mean (log-)scale and its interaction row over the current keypoints of \p aligned.
+  void computeMean(const AlignedCorrespondences &aligned, double &value, Row6 &L) const;
+
+  ScaleMode m_mode;
+};
+
+} // namespace siftvs
+
+#endif

@@ -1,0 +1,159 @@
+/*!
+  \file MomentServo.h
+  \brief The facade most users want: correspondences in, a camera twist out, for the coupled and
+  decoupled 4DOF and 6DOF schemes of the paper.
+*/
+#ifndef SIFTVS_MOMENTSERVO_H
+#define SIFTVS_MOMENTSERVO_H
+
+#include <array>
+#include <cstddef>
+
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpMatrix.h>
+
+#include <siftvs/AlignedCorrespondences.h>
+#include <siftvs/FeatureLineDistortion.h>
+#include <siftvs/FeatureMeanOrientation.h>
+#include <siftvs/FeatureMeanScale.h>
+#include <siftvs/FeatureWeightedCentroid.h>
+
+namespace siftvs
+{
+
+//! Which features and which camera axes.
+enum class Scheme
+{
+  Coupled4Dof,   //!< uniform centroid, mean scale, mean orientation; servoes (v_x, v_y, v_z, omega_z)
+  Decoupled4Dof, //!< eq. 12 weights instead of uniform ones
+  Coupled6Dof,   //!< uniform centroid, mean scale, line distortion, mean orientation; all six axes
+  Decoupled6Dof  //!< eq. 15-16 weights instead of uniform ones
+};
+
+//! How the twist is computed from the error.
+enum class Controller
+{
+  FullInteraction, //!< \f$ \mathbf v = -\lambda L^{+} \mathbf e \f$ with the whole square L of the controlled axes
+  OneToOne         //!< the paper's per-axis gains: \f$ v_k = -\lambda\, e_k / L_{kk} \f$ (diagonal of L only)
+};
+
+//! Depth used in the interaction matrices.
+enum class DepthMode
+{
+  ConstantDesired, //!< \f$ Z = Z^* \f$ (the usual IBVS choice)
+  ScaleRatio,      //!< \f$ Z = Z^*\, \bar{\hat\sigma}/\bar\sigma \f$ from the mean scales
+  UserPlane        //!< the plane given to setDepthPlane() (e.g. a simulator's ground truth: an oracle)
+};
+
+/*!
+  \brief Computes the camera twist that servoes the current view onto the reference view.
+
+  Rows of error() and interaction(): (f_x, f_y, f_z, f_gamma) in 4DOF and
+  (f_x, f_y, f_z, f_alpha, f_beta, f_gamma) in 6DOF; interaction() has 6 columns
+  (v_x, v_y, v_z, omega_x, omega_y, omega_z). The returned twist is in the current camera frame
+  (m/s, rad/s; x right, y down, z forward), zero on the axes a 4DOF scheme does not control.
+  The set of correspondences may change size on every call.
+
+  Safety: a call that cannot produce a sound twist (too few correspondences, degenerate points,
+  NaN input, a singular interaction matrix) throws siftvs::Exception; the robot should then be
+  stopped, and error(), interaction() and velocity() keep the last good values. The twist never
+  contains a NaN and is scaled down, direction kept, to the velocity limits.
+
+  \code
+  siftvs::MomentServo servo(siftvs::Scheme::Decoupled4Dof);
+  servo.setLambda(0.5);
+  servo.setDesiredDepth(0.25);
+  vpColVector v = servo.computeControlLaw(correspondences); // (vx, vy, vz, wx, wy, wz), camera frame
+  \endcode
+*/
+class MomentServo
+{
+public:
+  //! Default translational speed limit (m/s), as vpSimulatorCamera.
+  static constexpr double kDefaultMaxLinearSpeed = 1.0;
+  //! Default rotational speed limit (rad/s), as vpSimulatorCamera (90 deg/s).
+  static constexpr double kDefaultMaxAngularSpeed = 1.5707963267948966;
+  //! Smallest accepted ratio of smallest to largest singular value of the controlled L.
+  static constexpr double kMinConditionRatio = 1e-8;
+
+  //! A servo for \p scheme with \p controller; gain 0.5, Z* = 0.3 m, constant depth.
+  explicit MomentServo(Scheme scheme, Controller controller = Controller::FullInteraction);
+
+  //! Gain \f$ \lambda \f$ (1/s, > 0).
+  void setLambda(double lambda);
+  //! Depth of the target at the desired pose along the optical axis (m, > 0).
+  void setDesiredDepth(double Zstar);
+  //! Depth model for L.
+  void setDepthMode(DepthMode mode) { m_depthMode = mode; }
+  //! Plane for DepthMode::UserPlane, in the current camera frame.
+  void setDepthPlane(const PlaneDepth &plane) { m_userPlane = plane; }
+  //! Speed limits (m/s, rad/s, > 0): the whole twist is scaled down so that both hold.
+  void setVelocityLimits(double maxLinear, double maxAngular);
+  //! Mean scale or mean log-scale for f_z.
+  void setScaleMode(ScaleMode mode);
+  //! Normalization of the decoupled weights.
+  void setWeightNormalization(WeightNormalization normalization);
+  //! Raw weight sum below which a decoupled centroid throws (see FeatureWeightedCentroid).
+  void setMinWeightSum(double minWeightSum);
+
+  /*!
+    \brief Features, interaction matrix and twist for this iteration's correspondences.
+    \return the camera twist (6), current camera frame.
+    \throw siftvs::Exception TooFewCorrespondences (fewer than minimumCorrespondences()),
+    InvalidValue, DegeneratePointSet; see the class comment.
+  */
+  vpColVector computeControlLaw(const Correspondences &correspondences);
+
+  //! Error e = s - s* of the last successful call (4 or 6 rows, angles wrapped).
+  vpColVector error() const;
+  //! Interaction matrix of that error (4x6 or 6x6).
+  vpMatrix interaction() const;
+  //! Twist returned by the last successful call.
+  vpColVector velocity() const;
+  //! True when the last twist was scaled down to the limits.
+  bool velocitySaturated() const { return m_saturated; }
+  //! Depth (m) at the principal point used in the last call.
+  double lastDepth() const { return m_lastDepth; }
+  //! 4 or 6.
+  unsigned int dimension() const { return m_dimension; }
+  //! Fewest correspondences a scheme accepts (4 in 4DOF, 5 in 6DOF).
+  static std::size_t minimumCorrespondences(Scheme scheme);
+
+  //! The centroid feature of the last call (weights for logging).
+  const FeatureWeightedCentroid &centroid() const { return m_centroid; }
+  //! Scheme in use.
+  Scheme scheme() const { return m_scheme; }
+  //! Controller in use.
+  Controller controller() const { return m_controller; }
+
+private:
+  //! Depth plane for this call.
+  PlaneDepth depthFor(const Correspondences &correspondences) const;
+
+  Scheme m_scheme;
+  Controller m_controller;
+  unsigned int m_dimension;
+  double m_lambda = 0.5;
+  double m_Zstar = 0.3;
+  DepthMode m_depthMode = DepthMode::ConstantDesired;
+  PlaneDepth m_userPlane = PlaneDepth::constant(0.3);
+  double m_maxLinear = kDefaultMaxLinearSpeed;
+  double m_maxAngular = kDefaultMaxAngularSpeed;
+  double m_minWeightSum = FeatureWeightedCentroid::kDefaultMinWeightSum;
+
+  AlignedCorrespondences m_aligned;
+  FeatureWeightedCentroid m_centroid, m_centroidStar;
+  FeatureMeanScale m_scale, m_scaleStar;
+  FeatureLineDistortion m_distortion, m_distortionStar;
+  FeatureMeanOrientation m_orientation, m_orientationStar;
+
+  Eigen::Matrix<double, 6, 1> m_error = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 6> m_L = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> m_velocity = Eigen::Matrix<double, 6, 1>::Zero();
+  bool m_saturated = false;
+  double m_lastDepth = 0.0;
+};
+
+} // namespace siftvs
+
+#endif

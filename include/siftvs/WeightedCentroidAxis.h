@@ -1,0 +1,97 @@
+/*!
+  \file WeightedCentroidAxis.h
+  \brief One coordinate of the weighted centroid with dynamic weights (paper eq. 4, 12, 14-16),
+  its desired value and the exact interaction row of its error.
+*/
+#ifndef SIFTVS_WEIGHTEDCENTROIDAXIS_H
+#define SIFTVS_WEIGHTEDCENTROIDAXIS_H
+
+#include <cstddef>
+#include <vector>
+
+#include <siftvs/AlignedCorrespondences.h>
+#include <siftvs/KeypointKinematics.h>
+
+namespace siftvs
+{
+
+//! How the centroid weights are chosen.
+enum class Weighting
+{
+  Uniform,       //!< \f$ w_i = 1/n \f$: the conventional centroid of the earlier moment controller (coupled)
+  Decoupled4Dof, //!< eq. 12: f_x with \f$ \sum w_i x'_i = 0 \f$ (cancels v_z); f_y likewise with y'
+  Decoupled6Dof  //!< eq. 15-16: adds \f$ \sum w_i x'_i y'_i = 0 \f$ (cancels omega_x in f_x, omega_y in f_y)
+};
+
+/*!
+  \brief How the decoupled weights are scaled after the constrained minimisation.
+
+  The raw weights \f$ w^0 \f$ sum to \f$ S = \mathrm{var}(x')/\overline{x'^2} \f$ (4DOF), not to 1.
+*/
+enum class WeightNormalization
+{
+  UnitSum,     //!< \f$ w = w^0/S \f$: an affine combination, so \f$ \partial f/\partial v_x = -1/Z \f$ like a
+               //!< plain centroid whatever n is (the default; NOTES §4)
+  PrintedEq14, //!< eq. 14 as printed, \f$ w = w^0 \sum_k |w^0_k| / n \f$: the gain then scales with about 1/n
+  None         //!< \f$ w = w^0 \f$
+};
+
+//! Which de-rotated coordinate a centroid axis aggregates.
+enum class CentroidAxis
+{
+  X, //!< f_x from x'_i
+  Y  //!< f_y from y'_i
+};
+
+/*!
+  \brief Computes one coordinate \f$ f = \sum_i w_i q'_i \f$ of the weighted centroid, with
+  \f$ q' \f$ = x' or y' the de-rotated current points, its desired value
+  \f$ \hat f = \sum_i w_i \hat q_i \f$ (same weights: the role reversal of the paper) and the
+  interaction row of the error \f$ e = f - \hat f = \sum_i w_i (q'_i - \hat q_i) \f$.
+
+  Weights: \f$ w^0 = k - A\lambda \f$ with \f$ k = \mathbf 1/n \f$, the constraint matrix A (n x m,
+  columns q' and, for 6DOF, x'y'), \f$ \lambda = (A^\top A)^{-1} A^\top k \f$ (eq. 16), then the
+  normalization. The exact derivative, with \f$ \dot A \f$ from the de-rotated point rates, is
+  \f[ \dot e = \sum_i w_i \dot q'_i - (c - A\mu)^\top \dot A\,\lambda - {w^0}^\top \dot A\,\mu,
+      \qquad \mu = (A^\top A)^{-1} A^\top c, \f]
+  where c is the sensitivity of e to the raw weights (\f$ c = (d - e\mathbf 1)/S \f$ for UnitSum,
+  \f$ d_i = q'_i - \hat q_i \f$). At the desired pose d = 0 and only the first term remains.
+  Cost O(n); buffers are reused between calls.
+*/
+class WeightedCentroidAxis
+{
+public:
+  /*!
+    \brief Computes weights, values and the error's interaction row.
+    \param aligned prepared correspondences (n >= 1 for Uniform, >= 2 for 4DOF, >= 3 for 6DOF).
+    \param minWeightSum smallest accepted raw weight sum S (dimensionless, in (0, 1]); below it the
+    weights would amplify noise by more than 1/S and the call throws DegeneratePointSet.
+    \throw siftvs::Exception TooFewCorrespondences, DegeneratePointSet. On a throw nothing changes.
+  */
+  void compute(const AlignedCorrespondences &aligned, CentroidAxis axis, Weighting weighting,
+               WeightNormalization normalization, double minWeightSum);
+
+  //! Current value \f$ f \f$ (normalized; 0 up to rounding for decoupled weightings).
+  double value() const { return m_value; }
+  //! Desired value \f$ \hat f \f$ (normalized).
+  double desiredValue() const { return m_desiredValue; }
+  //! Interaction row of \f$ e = f - \hat f \f$ (1x6, camera twist).
+  const Row6 &errorInteraction() const { return m_errorL; }
+  //! Final weights \f$ w_i \f$.
+  const std::vector<double> &weights() const { return m_weights; }
+  //! Sum S of the raw weights before normalization (1 for Uniform).
+  double rawWeightSum() const { return m_rawWeightSum; }
+
+private:
+  std::vector<double> m_rawWeights;
+  std::vector<double> m_weights;
+  std::vector<double> m_sensitivity;
+  double m_value = 0.0;
+  double m_desiredValue = 0.0;
+  double m_rawWeightSum = 1.0;
+  Row6 m_errorL = Row6::Zero();
+};
+
+} // namespace siftvs
+
+#endif

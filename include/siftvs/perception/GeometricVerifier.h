@@ -1,0 +1,54 @@
+/*!
+  \file GeometricVerifier.h
+  \brief RANSAC outlier rejection of keypoint matches with a homography or a fundamental matrix.
+*/
+#ifndef SIFTVS_PERCEPTION_GEOMETRICVERIFIER_H
+#define SIFTVS_PERCEPTION_GEOMETRICVERIFIER_H
+
+#include <utility>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <siftvs/perception/Options.h>
+
+namespace siftvs::perception
+{
+
+/*!
+  \brief Keeps the matches consistent with one RANSAC model (OpenCV calib3d), in full-resolution pixels.
+
+  Models map reference to current: homography \f$ p_{cur} \sim H\,p_{ref} \f$ (threshold = transfer error
+  in the current image), fundamental \f$ p_{cur}^\top F\,p_{ref} = 0 \f$ (threshold = distance to the
+  epipolar line). OpenCV's RANSAC uses a fixed seed, so results are deterministic. Not thread-safe.
+*/
+class GeometricVerifier
+{
+public:
+  //! Reads geometry, ransacThresholdPx, ransacConfidence and ransacMaxIterations; \throw siftvs::Exception (InvalidArgument) via validate().
+  explicit GeometricVerifier(const MatchOptions &options);
+
+  /*!
+    \brief Filters \p matches in place to the model's inliers.
+
+    \param current keypoints of the current image (pixels).
+    \param reference keypoints of the reference image (pixels).
+    \param[in,out] matches pairs (index into \p current, index into \p reference); inliers only on return,
+      order kept. With Geometry::None they are left unchanged.
+    \param[out] model 3×3 CV_64F homography or fundamental matrix; empty for Geometry::None, for fewer
+      matches than minimumModelMatches() (then \p matches is emptied) or when no model was found.
+  */
+  void verify(const std::vector<cv::KeyPoint> &current, const std::vector<cv::KeyPoint> &reference,
+              std::vector<std::pair<int, int>> &matches, cv::Mat &model);
+
+private:
+  MatchOptions m_options;
+  std::vector<cv::Point2f> m_refPts;  //!< scratch: matched reference positions
+  std::vector<cv::Point2f> m_curPts;  //!< scratch: matched current positions
+  std::vector<unsigned char> m_mask;  //!< scratch: RANSAC inlier mask
+};
+
+} // namespace siftvs::perception
+
+#endif

@@ -1,0 +1,25 @@
+/*!
+  \file siftvs.h
+  \brief Umbrella header of siftvs::features: every public feature-library header.
+*/
+#ifndef SIFTVS_SIFTVS_H
+#define SIFTVS_SIFTVS_H
+
+#include <siftvs/AlignedCorrespondences.h>
+#include <siftvs/CorrespondenceChecks.h>
+#include <siftvs/Exception.h>
+#include <siftvs/FeatureLineDistortion.h>
+#include <siftvs/FeatureMeanOrientation.h>
+#include <siftvs/FeatureMeanScale.h>
+#include <siftvs/FeatureWeightedCentroid.h>
+#include <siftvs/KeyPointConversion.h>
+#include <siftvs/KeypointKinematics.h>
+#include <siftvs/LineDistortionMoments.h>
+#include <siftvs/MomentServo.h>
+#include <siftvs/PlaneDepth.h>
+#include <siftvs/SiftFeature.h>
+#include <siftvs/SiftPoint.h>
+#include <siftvs/SyntheticScene.h>
+#include <siftvs/WeightedCentroidAxis.h>
+
+#endif

@@ -1,0 +1,119 @@
+#include <siftvs/FeatureWeightedCentroid.h>
+
+#include <iostream>
+
+#include <visp3/core/vpDisplay.h>
+#include <visp3/core/vpMeterPixelConversion.h>
+
+namespace siftvs
+{
+namespace
+{
+
+// cross at a normalized point
+template <typename Image>
+void drawCentroid(const vpCameraParameters &cam, const Image &I, double x, double y, const vpColor &color,
+                  unsigned int thickness)
+{
+  vpImagePoint ip;
+  vpMeterPixelConversion::convertPoint(cam, x, y, ip);
+  vpDisplay::displayCross(I, ip, 15 * thickness, color, thickness);
+}
+
+} // namespace
+
+
+// a zero feature of dimension 2
+FeatureWeightedCentroid::FeatureWeightedCentroid(Weighting weighting, WeightNormalization normalization)
+  : m_weighting(weighting), m_normalization(normalization)
+{
+  init();
+}
+
+
+// dimension 2
+void FeatureWeightedCentroid::init() { initDimension(2); }
+
+
+// both axes; members are written only once both succeeded
+void FeatureWeightedCentroid::buildFrom(const AlignedCorrespondences &aligned, FeatureWeightedCentroid &desired)
+{
+  // compute into scratch axes and swap: a throw leaves the members untouched, no allocation once warm
+  m_scratchX.compute(aligned, CentroidAxis::X, m_weighting, m_normalization, m_minWeightSum);
+  m_scratchY.compute(aligned, CentroidAxis::Y, m_weighting, m_normalization, m_minWeightSum);
+  std::swap(m_axisX, m_scratchX);
+  std::swap(m_axisY, m_scratchY);
+  s[0] = m_axisX.value();
+  s[1] = m_axisY.value();
+  setErrorRow(0, m_axisX.errorInteraction());
+  setErrorRow(1, m_axisY.errorInteraction());
+  desired.m_weighting = m_weighting;
+  desired.m_normalization = m_normalization;
+  desired.s[0] = m_axisX.desiredValue();
+  desired.s[1] = m_axisY.desiredValue();
+  pairWith(aligned, desired);
+}
+
+
+// convenience: prepare then build
+void FeatureWeightedCentroid::buildFrom(const Correspondences &correspondences, const PlaneDepth &depth,
+                                        FeatureWeightedCentroid &desired)
+{
+  AlignedCorrespondences aligned;
+  aligned.build(correspondences, depth);
+  buildFrom(aligned, desired);
+}
+
+
+// error interaction (current) or interaction at the desired pose (desired)
+vpMatrix FeatureWeightedCentroid::interaction(unsigned int select)
+{
+  checkBuilt("FeatureWeightedCentroid::interaction");
+  std::array<Row6, 2> L = {errorInteractionRow(0), errorInteractionRow(1)};
+  if (isDesired()) {
+    const AlignedCorrespondences &view = desiredView();
+    m_scratchX.compute(view, CentroidAxis::X, m_weighting, m_normalization, m_minWeightSum);
+    m_scratchY.compute(view, CentroidAxis::Y, m_weighting, m_normalization, m_minWeightSum);
+    L = {m_scratchX.errorInteraction(), m_scratchY.errorInteraction()};
+  }
+  return selectRows(L.data(), select);
+}
+
+
+// one line with the selected values
+void FeatureWeightedCentroid::print(unsigned int select) const
+{
+  std::cout << "FeatureWeightedCentroid:";
+  if (FEATURE_LINE[0] & select) {
+    std::cout << " x = " << s[0];
+  }
+  if (FEATURE_LINE[1] & select) {
+    std::cout << " y = " << s[1];
+  }
+  std::cout << std::endl;
+}
+
+
+// draws the centroid on a grey image
+void FeatureWeightedCentroid::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
+                                      const vpColor &color, unsigned int thickness) const
+{
+  drawCentroid(cam, I, s[0], s[1], color, thickness);
+}
+
+
+// draws the centroid on a colour image
+void FeatureWeightedCentroid::display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color,
+                                      unsigned int thickness) const
+{
+  drawCentroid(cam, I, s[0], s[1], color, thickness);
+}
+
+
+// a new zero feature with the same weighting
+FeatureWeightedCentroid *FeatureWeightedCentroid::duplicate() const
+{
+  return new FeatureWeightedCentroid(m_weighting, m_normalization);
+}
+
+} // namespace siftvs

@@ -1,0 +1,260 @@
+#include <siftvs/MomentServo.h>
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/SVD>
+
+#include <siftvs/CorrespondenceChecks.h>
+#include <siftvs/Exception.h>
+
+namespace siftvs
+{
+namespace
+{
+
+// the decoupling weights of a scheme
+Weighting weightingOf(Scheme scheme)
+{
+  switch (scheme) {
+  case Scheme::Decoupled4Dof:
+    return Weighting::Decoupled4Dof;
+  case Scheme::Decoupled6Dof:
+    return Weighting::Decoupled6Dof;
+  default:
+    return Weighting::Uniform;
+  }
+}
+
+
+// true for the 6DOF schemes
+bool isSixDof(Scheme scheme) { return scheme == Scheme::Coupled6Dof || scheme == Scheme::Decoupled6Dof; }
+
+
+// camera axes controlled by feature row k: 4DOF (vx, vy, vz, wz), 6DOF all
+constexpr std::array<int, 4> kAxes4Dof = {0, 1, 2, 5};
+
+} // namespace
+
+
+// a servo with default gain, depth and limits
+MomentServo::MomentServo(Scheme scheme, Controller controller)
+  : m_scheme(scheme), m_controller(controller), m_dimension(isSixDof(scheme) ? 6u : 4u),
+    m_centroid(weightingOf(scheme)), m_centroidStar(weightingOf(scheme))
+{
+}
+
+
+// gain in 1/s
+void MomentServo::setLambda(double lambda)
+{
+  if (!(lambda > 0.0) || !std::isfinite(lambda)) {
+    throw Exception(Exception::Code::InvalidArgument, "MomentServo::setLambda: the gain must be finite and > 0");
+  }
+  m_lambda = lambda;
+}
+
+
+// desired depth in m
+void MomentServo::setDesiredDepth(double Zstar)
+{
+  if (!(Zstar > 0.0) || !std::isfinite(Zstar)) {
+    throw Exception(Exception::Code::InvalidArgument, "MomentServo::setDesiredDepth: Z* must be finite and > 0 m");
+  }
+  m_Zstar = Zstar;
+}
+
+
+// speed limits in m/s and rad/s
+void MomentServo::setVelocityLimits(double maxLinear, double maxAngular)
+{
+  if (!(maxLinear > 0.0) || !(maxAngular > 0.0)) {
+    throw Exception(Exception::Code::InvalidArgument, "MomentServo::setVelocityLimits: limits must be > 0");
+  }
+  m_maxLinear = maxLinear;
+  m_maxAngular = maxAngular;
+}
+
+
+// f_z averaging mode for both sides
+void MomentServo::setScaleMode(ScaleMode mode)
+{
+  m_scale = FeatureMeanScale(mode);
+  m_scaleStar = FeatureMeanScale(mode);
+}
+
+
+// weight normalization of the centroid
+void MomentServo::setWeightNormalization(WeightNormalization normalization)
+{
+  m_centroid = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
+  m_centroidStar = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
+  m_centroid.setMinWeightSum(m_minWeightSum);
+}
+
+
+// weight conditioning guard of the centroid
+void MomentServo::setMinWeightSum(double minWeightSum)
+{
+  if (!(minWeightSum > 0.0 && minWeightSum <= 1.0)) {
+    throw Exception(Exception::Code::InvalidArgument, "MomentServo::setMinWeightSum: must lie in (0, 1]");
+  }
+  m_minWeightSum = minWeightSum;
+  m_centroid.setMinWeightSum(minWeightSum);
+}
+
+
+// 4 in 4DOF (one more than the 3 the 4DOF weights need), 5 in 6DOF
+std::size_t MomentServo::minimumCorrespondences(Scheme scheme) { return isSixDof(scheme) ? 5 : 4; }
+
+
+// the depth plane for this call
+PlaneDepth MomentServo::depthFor(const Correspondences &correspondences) const
+{
+  switch (m_depthMode) {
+  case DepthMode::ConstantDesired:
+    return PlaneDepth::constant(m_Zstar);
+  case DepthMode::ScaleRatio: {
+    double current = 0.0, desired = 0.0;
+    for (const auto &c : correspondences) {
+      current += c.current.scale;
+      desired += c.desired.scale;
+    }
+    return PlaneDepth::constant(m_Zstar * desired / current);
+  }
+  case DepthMode::UserPlane:
+    return m_userPlane;
+  }
+  return PlaneDepth::constant(m_Zstar);
+}
+
+
+// features, stacked error and interaction, then the twist
+vpColVector MomentServo::computeControlLaw(const Correspondences &correspondences)
+{
+  const std::string who = "MomentServo";
+  checkCorrespondences(correspondences, minimumCorrespondences(m_scheme), who);
+  const PlaneDepth depth = depthFor(correspondences);
+  m_aligned.build(correspondences, depth);
+  checkSpread(m_aligned, FeatureLineDistortion::kDefaultMinEigenRatio, who);
+
+  m_centroid.buildFrom(m_aligned, m_centroidStar);
+  m_scale.buildFrom(m_aligned, m_scaleStar);
+  m_orientation.buildFrom(m_aligned, m_orientationStar);
+  const bool six = isSixDof(m_scheme);
+  if (six) {
+    m_distortion.buildFrom(m_aligned, m_distortionStar);
+  }
+
+  // rows (f_x, f_y, f_z, [f_alpha, f_beta,] f_gamma)
+  const unsigned int d = m_dimension;
+  Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
+  e[0] = m_centroid.get_x() - m_centroidStar.get_x();
+  e[1] = m_centroid.get_y() - m_centroidStar.get_y();
+  e[2] = m_scale.get_z() - m_scaleStar.get_z();
+  L.row(0) = m_centroid.errorInteractionRow(0);
+  L.row(1) = m_centroid.errorInteractionRow(1);
+  L.row(2) = m_scale.errorInteractionRow(0);
+  if (six) {
+    e[3] = m_distortion.get_alpha() - m_distortionStar.get_alpha();
+    e[4] = m_distortion.get_beta() - m_distortionStar.get_beta();
+    L.row(3) = m_distortion.errorInteractionRow(0);
+    L.row(4) = m_distortion.errorInteractionRow(1);
+  }
+  e[d - 1] = wrapAngle(m_orientation.get_gamma() - m_orientationStar.get_gamma());
+  L.row(d - 1) = m_orientation.errorInteractionRow(0);
+
+  // the square block of the controlled axes
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Lc(d, d);
+  for (unsigned int k = 0; k < d; ++k) {
+    for (unsigned int j = 0; j < d; ++j) {
+      Lc(k, j) = L(k, six ? j : kAxes4Dof[j]);
+    }
+  }
+  if (!Lc.allFinite() || !e.allFinite()) {
+    throw Exception(Exception::Code::InvalidValue, who + ": non-finite error or interaction matrix");
+  }
+
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> vc(d);
+  if (m_controller == Controller::FullInteraction) {
+    Eigen::JacobiSVD<decltype(Lc)> svd(Lc, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto &sv = svd.singularValues();
+    if (!(sv[d - 1] > kMinConditionRatio * sv[0])) {
+      throw Exception(Exception::Code::DegeneratePointSet,
+                      who + ": the interaction matrix is singular (ratio of singular values " +
+                          std::to_string(sv[d - 1] / sv[0]) + ")");
+    }
+    vc = -m_lambda * svd.solve(e.head(d));
+  }
+  else {
+    for (unsigned int k = 0; k < d; ++k) {
+      if (!(std::abs(Lc(k, k)) > 1e-12)) {
+        throw Exception(Exception::Code::DegeneratePointSet,
+                        who + ": one-to-one controller: diagonal element " + std::to_string(k) + " of L is zero");
+      }
+      vc[k] = -m_lambda * e[k] / Lc(k, k);
+    }
+  }
+
+  Eigen::Matrix<double, 6, 1> v = Eigen::Matrix<double, 6, 1>::Zero();
+  for (unsigned int k = 0; k < d; ++k) {
+    v[six ? k : kAxes4Dof[k]] = vc[k];
+  }
+  // keep the direction, respect both limits
+  const double linear = v.head<3>().norm();
+  const double angular = v.tail<3>().norm();
+  const double factor = std::min({1.0, m_maxLinear / std::max(linear, 1e-300), m_maxAngular / std::max(angular, 1e-300)});
+  v *= factor;
+  if (!v.allFinite()) {
+    throw Exception(Exception::Code::InvalidValue, who + ": non-finite twist");
+  }
+
+  m_error = e;
+  m_L = L;
+  m_velocity = v;
+  m_saturated = factor < 1.0;
+  m_lastDepth = 1.0 / depth.C;
+  vpColVector out(6);
+  for (unsigned int k = 0; k < 6; ++k) {
+    out[k] = v[k];
+  }
+  return out;
+}
+
+
+// the last error, 4 or 6 rows
+vpColVector MomentServo::error() const
+{
+  vpColVector e(m_dimension);
+  for (unsigned int k = 0; k < m_dimension; ++k) {
+    e[k] = m_error[k];
+  }
+  return e;
+}
+
+
+// the last interaction matrix, 4x6 or 6x6
+vpMatrix MomentServo::interaction() const
+{
+  vpMatrix L(m_dimension, 6);
+  for (unsigned int k = 0; k < m_dimension; ++k) {
+    for (unsigned int j = 0; j < 6; ++j) {
+      L[k][j] = m_L(k, j);
+    }
+  }
+  return L;
+}
+
+
+// the last twist
+vpColVector MomentServo::velocity() const
+{
+  vpColVector v(6);
+  for (unsigned int k = 0; k < 6; ++k) {
+    v[k] = m_velocity[k];
+  }
+  return v;
+}
+
+} // namespace siftvs

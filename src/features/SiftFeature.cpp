@@ -1,0 +1,99 @@
+#include <siftvs/SiftFeature.h>
+
+#include <siftvs/Exception.h>
+
+namespace siftvs
+{
+
+// depth the desired side uses for its own interaction matrix
+void SiftFeature::setDesiredDepth(const PlaneDepth &depth)
+{
+  m_desiredDepth = depth;
+  m_desiredDepthSet = true;
+  m_desiredViewValid = false;
+}
+
+
+// s - s* over the selected rows, angles wrapped
+vpColVector SiftFeature::error(const vpBasicFeature &s_star, unsigned int select)
+{
+  const unsigned int wrapMask = angularRows();
+  vpColVector e(getDimension(select));
+  unsigned int k = 0;
+  for (unsigned int i = 0; i < dim_s; ++i) {
+    if (FEATURE_LINE[i] & select) {
+      const double d = s[i] - s_star[i];
+      e[k++] = (wrapMask & (1u << i)) ? wrapAngle(d) : d;
+    }
+  }
+  return e;
+}
+
+
+// dimension and a zero state (the zero state is also what vpServo uses as a default s*)
+void SiftFeature::initDimension(unsigned int dimension)
+{
+  dim_s = dimension;
+  nbParameters = 0;
+  s.resize(dimension);
+  s = 0.0;
+}
+
+
+// records the pairing and hands the desired side its keypoints
+void SiftFeature::pairWith(const AlignedCorrespondences &current, SiftFeature &desired)
+{
+  m_isDesired = false;
+  m_isBuilt = true;
+  desired.m_isDesired = true;
+  desired.m_isBuilt = true;
+  desired.m_desiredViewValid = false;
+  if (!desired.m_desiredDepthSet) {
+    desired.m_desiredDepth = current.depth();
+  }
+  const std::size_t n = current.size();
+  desired.m_desiredSide.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    desired.m_desiredSide[i].current = current.desiredKeypoint(i);
+    desired.m_desiredSide[i].desired = current.desiredKeypoint(i);
+  }
+}
+
+
+// the desired keypoints seen as a current view, built on first use after a pairing
+const AlignedCorrespondences &SiftFeature::desiredView()
+{
+  if (!m_desiredViewValid) {
+    m_desiredView.build(m_desiredSide, m_desiredDepth);
+    m_desiredViewValid = true;
+  }
+  return m_desiredView;
+}
+
+
+// selected rows into a ViSP matrix
+vpMatrix SiftFeature::selectRows(const Row6 *rows, unsigned int select) const
+{
+  vpMatrix L(getDimension(select), 6);
+  unsigned int k = 0;
+  for (unsigned int i = 0; i < dim_s; ++i) {
+    if (FEATURE_LINE[i] & select) {
+      for (unsigned int j = 0; j < 6; ++j) {
+        L[k][j] = rows[i][j];
+      }
+      ++k;
+    }
+  }
+  return L;
+}
+
+
+// guard for methods that need a built feature
+void SiftFeature::checkBuilt(const std::string &who) const
+{
+  if (!m_isBuilt) {
+    throw Exception(Exception::Code::NotInitialized, who + ": call buildFrom() first");
+  }
+}
+
+} // namespace siftvs
