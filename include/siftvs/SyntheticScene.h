@@ -77,7 +77,7 @@ public:
     keypoints visible in both; \p noise applies to the current side only, drawn from \p rng.
   */
   Correspondences correspondences(const vpHomogeneousMatrix &cMo, const vpHomogeneousMatrix &cdMo,
-                                  const Noise &noise = Noise{}, std::mt19937 *rng = nullptr) const;
+                                  const Noise &noise, std::mt19937 *rng) const;
 
   //! Ideal correspondences, no noise (deterministic).
   Correspondences correspondences(const vpHomogeneousMatrix &cMo, const vpHomogeneousMatrix &cdMo) const

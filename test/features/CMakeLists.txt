@@ -1,1 +1,10 @@
-# placeholder
+set(SIFTVS_FEATURE_TESTS
+  test_keypoint_kinematics
+  test_weighted_centroid
+  test_line_distortion
+  test_mean_scale
+  test_mean_orientation
+)
+foreach(t IN LISTS SIFTVS_FEATURE_TESTS)
+  siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs::features visp_robot)
+endforeach()
