@@ -29,6 +29,7 @@ find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(src/features)
+add_subdirectory(src/synthetic)
 if(SIFTVS_BUILD_SIM)
   add_subdirectory(src/sim)
 endif()

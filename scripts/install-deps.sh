@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libvisp-dev libopencv-dev libeigen3-dev
-  libmujoco-dev libosmesa6-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   python3 python3-matplotlib ffmpeg

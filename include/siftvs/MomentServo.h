@@ -34,7 +34,9 @@ enum class Scheme
 enum class Controller
 {
   FullInteraction, //!< \f$ \mathbf v = -\lambda L^{+} \mathbf e \f$ with the whole square L of the controlled axes
-  OneToOne         //!< the paper's per-axis gains: \f$ v_k = -\lambda\, e_k / L_{kk} \f$ (diagonal of L only)
+  OneToOne         //!< the paper's per-axis gains: \f$ v_k = -\lambda\, e_k / L_{kk} \f$ (diagonal of L only);
+                   //!< for (f_x, f_y) the 2x2 (v_x, v_y) block, a scaled rotation after de-rotation, is
+                   //!< inverted instead, i.e. the diagonal in the reference-aligned frame
 };
 
 //! Depth used in the interaction matrices.

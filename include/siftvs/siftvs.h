@@ -19,7 +19,6 @@
 #include <siftvs/PlaneDepth.h>
 #include <siftvs/SiftFeature.h>
 #include <siftvs/SiftPoint.h>
-#include <siftvs/SyntheticScene.h>
 #include <siftvs/WeightedCentroidAxis.h>
 
 #endif

@@ -11,7 +11,6 @@ add_library(siftvs_features
   LineDistortionMoments.cpp
   MomentServo.cpp
   SiftFeature.cpp
-  SyntheticScene.cpp
   WeightedCentroidAxis.cpp
 )
 add_library(siftvs::features ALIAS siftvs_features)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <siftvs/CorrespondenceChecks.h>
@@ -188,7 +189,15 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     vc = -m_lambda * svd.solve(e.head(d));
   }
   else {
-    for (unsigned int k = 0; k < d; ++k) {
+    // f_x, f_y live in the de-rotated (reference-aligned) frame: their (v_x, v_y) block is
+    // -rho R(-Delta), a scaled rotation. Inverting that 2x2 block keeps one gain per axis in the
+    // reference frame and commands the translation in the current camera frame (NOTES §3).
+    const Eigen::Matrix2d B = Lc.topLeftCorner<2, 2>();
+    if (!(std::abs(B.determinant()) > 1e-12)) {
+      throw Exception(Exception::Code::DegeneratePointSet, who + ": one-to-one controller: singular (v_x, v_y) block");
+    }
+    vc.head<2>() = -m_lambda * B.inverse() * e.head<2>();
+    for (unsigned int k = 2; k < d; ++k) {
       if (!(std::abs(Lc(k, k)) > 1e-12)) {
         throw Exception(Exception::Code::DegeneratePointSet,
                         who + ": one-to-one controller: diagonal element " + std::to_string(k) + " of L is zero");

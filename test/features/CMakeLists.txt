@@ -4,7 +4,8 @@ set(SIFTVS_FEATURE_TESTS
   test_line_distortion
   test_mean_scale
   test_mean_orientation
+  test_moment_servo
 )
 foreach(t IN LISTS SIFTVS_FEATURE_TESTS)
-  siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs::features visp_robot)
+  siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs::features siftvs::synthetic)
 endforeach()

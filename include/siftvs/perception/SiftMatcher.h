@@ -50,7 +50,7 @@ struct PixelMatch
 
   Pipeline: grayscale → [downscale] → `cv::SIFT` → positions/sizes back to full-resolution pixels →
   exhaustive L2 matching with ratio test [+ mutual check] → RANSAC [homography | fundamental] →
-  siftvs::toCorrespondences() (normalized x right / y down, scale = size / px, angle in rad).
+  siftvs::toSiftPoint() on both keypoints (normalized x right / y down, scale = size / px, angle in rad).
   The reference is extracted once, in setReference().
 
   Errors (siftvs::Exception):
@@ -86,9 +86,9 @@ public:
   Correspondences match(const vpImage<unsigned char> &I);
   //! Matches a CV_8UC1, BGR or BGRA current image.
   Correspondences match(const cv::Mat &image);
-  //! As match(I), writing into \p out to reuse its allocation.
+  //! As match(I), writing into \p out; passing the same vector every call reuses its allocation.
   void match(const vpImage<unsigned char> &I, Correspondences &out);
-  //! As match(image), writing into \p out to reuse its allocation.
+  //! As match(image), writing into \p out; passing the same vector every call reuses its allocation.
   void match(const cv::Mat &image, Correspondences &out);
 
   //! Counts and timings of the last match() call.
@@ -135,6 +135,7 @@ private:
   cv::Mat m_curDescriptors;
   std::vector<std::pair<int, int>> m_matches;
   cv::Mat m_model;
+  Correspondences m_corrBuffer; //!< output buffer swapped with the caller's vector
   MatchStats m_stats;
 };
 

@@ -1,0 +1,38 @@
+/*!
+  \file ModelPaths.h
+  \brief Where the shipped scene files are: the source tree's models/ in a build tree, or
+  <prefix>/share/siftvs/models once installed, or $SIFTVS_MODELS_DIR.
+*/
+#ifndef SIFTVS_SIM_MODELPATHS_H
+#define SIFTVS_SIM_MODELPATHS_H
+
+#include <string>
+
+namespace siftvs::sim
+{
+
+//! The shipped scenes.
+enum class SceneKind
+{
+  Katana,    //!< scene_katana.xml: Katana 6M180 with eye-in-hand camera
+  FreeCamera //!< scene_free_camera.xml: mocap-driven free-flying camera
+};
+
+/*!
+  \brief Directory holding katana_6m180.xml and the scene files.
+
+  Order: the environment variable SIFTVS_MODELS_DIR if set and non-empty; else the source tree's
+  models/ directory recorded at build time, if it still exists; else the installed
+  ${CMAKE_INSTALL_FULL_DATADIR}/siftvs/models.
+*/
+std::string defaultModelsDir();
+
+//! Full path of a shipped scene file in defaultModelsDir().
+std::string scenePath(SceneKind kind);
+
+//! Full path of the default target texture (assets/target_texture.png in defaultModelsDir()).
+std::string defaultTexturePath();
+
+} // namespace siftvs::sim
+
+#endif

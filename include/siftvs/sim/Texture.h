@@ -1,0 +1,41 @@
+/*!
+  \file Texture.h
+  \brief Replacing a model's 2d texture by a user image at run time (PNG, JPEG, anything OpenCV reads).
+
+  MuJoCo 2.2 decodes only PNG, so the image is decoded with OpenCV, resized to the texture's size
+  in the model and written into mjModel::tex_rgb, top row first (the layout MuJoCo's own PNG loader
+  produces). An existing Renderer must then re-upload it with Renderer::uploadTexture().
+*/
+#ifndef SIFTVS_SIM_TEXTURE_H
+#define SIFTVS_SIM_TEXTURE_H
+
+#include <mujoco/mujoco.h>
+#include <opencv2/core/mat.hpp>
+
+#include <string>
+
+namespace siftvs::sim
+{
+
+/*!
+  \brief Overwrites 2d texture texId of m with an image (8-bit grey, BGR or BGRA, as OpenCV stores it).
+
+  The image is resized to the texture's width x height (area averaging when shrinking, bilinear
+  when enlarging), so its aspect ratio is not kept: the image covers the textured face exactly.
+  \throws siftvs::Exception InvalidArgument if texId is not a 2d texture or the image is empty or
+          not 8-bit with 1, 3 or 4 channels
+*/
+void replaceTexture(mjModel &m, int texId, const cv::Mat &image);
+
+/*!
+  \brief Loads an image file and overwrites 2d texture texId of m with it (see the overload).
+  \throws siftvs::Exception IoError if the file cannot be read or decoded
+*/
+void replaceTexture(mjModel &m, int texId, const std::string &imagePath);
+
+//! Copy of 2d texture texId of m as a BGR cv::Mat (top row first), e.g. to compare with a file.
+cv::Mat textureImage(const mjModel &m, int texId);
+
+} // namespace siftvs::sim
+
+#endif
