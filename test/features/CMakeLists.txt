@@ -5,6 +5,8 @@ set(SIFTVS_FEATURE_TESTS
   test_mean_scale
   test_mean_orientation
   test_moment_servo
+  test_vpservo_integration
+  test_synthetic_scene
 )
 foreach(t IN LISTS SIFTVS_FEATURE_TESTS)
   siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs::features siftvs::synthetic)
