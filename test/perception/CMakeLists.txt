@@ -1,1 +1,19 @@
-# placeholder: filled in by the component's owner
+# Tests of siftvs::perception (and of the OpenCV keypoint conversion in siftvs::features).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d)
+
+add_library(siftvs_perception_testing STATIC SyntheticImages.cpp)
+target_link_libraries(siftvs_perception_testing PUBLIC siftvs::perception opencv_core opencv_imgproc)
+siftvs_set_warnings(siftvs_perception_testing)
+
+siftvs_add_gtest(test_perception_keypoint_conversion
+  SOURCES test_keypoint_conversion.cpp
+  LIBS siftvs::features opencv_core
+  PROPERTIES LABELS perception)
+siftvs_add_gtest(test_perception_components
+  SOURCES test_perception_components.cpp
+  LIBS siftvs_perception_testing
+  PROPERTIES LABELS perception)
+siftvs_add_gtest(test_perception_sift_matcher
+  SOURCES test_sift_matcher.cpp
+  LIBS siftvs_perception_testing opencv_calib3d
+  PROPERTIES LABELS perception)

@@ -1,0 +1,53 @@
+#include <siftvs/perception/GeometricVerifier.h>
+
+#include <cstddef>
+
+#include <opencv2/calib3d.hpp>
+
+namespace siftvs::perception
+{
+
+// only the RANSAC fields of the options are used
+GeometricVerifier::GeometricVerifier(const MatchOptions &options) : m_options(options) { validate(m_options); }
+
+// RANSAC on reference → current positions, then compacts the match list to the inliers
+void GeometricVerifier::verify(const std::vector<cv::KeyPoint> &current, const std::vector<cv::KeyPoint> &reference,
+                               std::vector<std::pair<int, int>> &matches, cv::Mat &model)
+{
+  model.release();
+  if (m_options.geometry == Geometry::None) {
+    return;
+  }
+  if (matches.size() < static_cast<std::size_t>(minimumModelMatches(m_options.geometry))) {
+    matches.clear();
+    return;
+  }
+  m_refPts.clear();
+  m_curPts.clear();
+  for (const auto &[ic, ir] : matches) {
+    m_curPts.push_back(current[static_cast<std::size_t>(ic)].pt);
+    m_refPts.push_back(reference[static_cast<std::size_t>(ir)].pt);
+  }
+  m_mask.assign(matches.size(), 0);
+  if (m_options.geometry == Geometry::Homography) {
+    model = cv::findHomography(m_refPts, m_curPts, cv::RANSAC, m_options.ransacThresholdPx, m_mask,
+                               m_options.ransacMaxIterations, m_options.ransacConfidence);
+  } else {
+    model = cv::findFundamentalMat(m_refPts, m_curPts, cv::FM_RANSAC, m_options.ransacThresholdPx,
+                                   m_options.ransacConfidence, m_options.ransacMaxIterations, m_mask);
+  }
+  // no model (degenerate sample, e.g. all points collinear): nothing can be trusted
+  if (model.empty()) {
+    matches.clear();
+    return;
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < matches.size(); ++k) {
+    if (m_mask[k] != 0) {
+      matches[kept++] = matches[k];
+    }
+  }
+  matches.resize(kept);
+}
+
+} // namespace siftvs::perception

@@ -1,0 +1,98 @@
+#include <siftvs/perception/Options.h>
+
+#include <cmath>
+
+#include <siftvs/Exception.h>
+
+namespace siftvs::perception
+{
+
+namespace
+{
+
+// throws InvalidArgument with "<where>: <field> <requirement>, got <value>"
+[[noreturn]] void reject(const char *where, const char *field, const char *requirement, double value)
+{
+  throw Exception(Exception::Code::InvalidArgument, std::string(where) + ": " + field + " " + requirement + ", got " +
+                                                        std::to_string(value));
+}
+
+} // namespace
+
+// checks the SIFT option ranges documented in Options.h
+void validate(const SiftOptions &o)
+{
+  const char *where = "SiftOptions";
+  if (o.octaveLayers < 1) {
+    reject(where, "octaveLayers", "must be >= 1", o.octaveLayers);
+  }
+  if (o.maxFeatures < 0) {
+    reject(where, "maxFeatures", "must be >= 0 (0 = all)", o.maxFeatures);
+  }
+  if (!std::isfinite(o.downscale) || o.downscale <= 0.0 || o.downscale > 1.0) {
+    reject(where, "downscale", "must be in (0, 1]", o.downscale);
+  }
+  if (!std::isfinite(o.contrastThreshold) || o.contrastThreshold < 0.0) {
+    reject(where, "contrastThreshold", "must be finite and >= 0", o.contrastThreshold);
+  }
+  if (!std::isfinite(o.edgeThreshold) || o.edgeThreshold < 1.0) {
+    reject(where, "edgeThreshold", "must be finite and >= 1", o.edgeThreshold);
+  }
+  if (!std::isfinite(o.sigma) || o.sigma <= 0.0) {
+    reject(where, "sigma", "must be finite and > 0 px", o.sigma);
+  }
+}
+
+// checks the matching option ranges documented in Options.h
+void validate(const MatchOptions &o)
+{
+  const char *where = "MatchOptions";
+  if (!std::isfinite(o.ratio) || o.ratio <= 0.0 || o.ratio > 1.0) {
+    reject(where, "ratio", "must be in (0, 1]", o.ratio);
+  }
+  if (o.geometry != Geometry::None && o.geometry != Geometry::Homography && o.geometry != Geometry::Fundamental) {
+    reject(where, "geometry", "must be None, Homography or Fundamental", static_cast<double>(o.geometry));
+  }
+  if (!std::isfinite(o.ransacThresholdPx) || o.ransacThresholdPx <= 0.0) {
+    reject(where, "ransacThresholdPx", "must be finite and > 0 px", o.ransacThresholdPx);
+  }
+  if (!std::isfinite(o.ransacConfidence) || o.ransacConfidence <= 0.0 || o.ransacConfidence >= 1.0) {
+    reject(where, "ransacConfidence", "must be in (0, 1)", o.ransacConfidence);
+  }
+  if (o.ransacMaxIterations < 1) {
+    reject(where, "ransacMaxIterations", "must be >= 1", o.ransacMaxIterations);
+  }
+  if (o.minMatches < 1) {
+    reject(where, "minMatches", "must be >= 1", o.minMatches);
+  }
+}
+
+// log name of a geometry model
+std::string toString(Geometry geometry)
+{
+  switch (geometry) {
+  case Geometry::None:
+    return "none";
+  case Geometry::Homography:
+    return "homography";
+  case Geometry::Fundamental:
+    return "fundamental";
+  }
+  return "unknown";
+}
+
+// sample size of the estimators OpenCV runs for each model
+int minimumModelMatches(Geometry geometry)
+{
+  switch (geometry) {
+  case Geometry::None:
+    return 0;
+  case Geometry::Homography:
+    return 4;
+  case Geometry::Fundamental:
+    return 8; // OpenCV's RANSAC path needs more than the 7-point minimum
+  }
+  return 0;
+}
+
+} // namespace siftvs::perception

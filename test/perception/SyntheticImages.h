@@ -1,0 +1,63 @@
+/*!
+  \file SyntheticImages.h
+  \brief Test helpers: a deterministic textured plane and image pairs related by a known homography.
+*/
+#ifndef SIFTVS_TEST_PERCEPTION_SYNTHETICIMAGES_H
+#define SIFTVS_TEST_PERCEPTION_SYNTHETICIMAGES_H
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <visp3/core/vpCameraParameters.h>
+
+#include <siftvs/SiftPoint.h>
+
+namespace siftvs::perception::test
+{
+
+//! Reference image and current image with current pixel ~ H · reference pixel (both CV_8UC1).
+struct WarpedPair
+{
+  cv::Mat reference;
+  cv::Mat current;
+  cv::Matx33d H; //!< reference pixels → current pixels
+};
+
+//! Random filled circles, ellipses, rectangles and lines of many sizes and grey levels, slightly blurred.
+cv::Mat makeTexture(const cv::Size &size, std::uint64_t seed);
+
+/*!
+  Renders a pair from one texture twice the image size: the reference is an exact crop (no resampling),
+  the current image is the texture warped (bilinear) by H composed with that crop, so no black border
+  enters the current image for moderate warps.
+*/
+WarpedPair makePair(const cv::Size &imageSize, const cv::Matx33d &H, std::uint64_t seed = 7);
+
+//! Homography rotating content by \p degrees counter-clockwise on screen and zooming by \p zoom about the image centre.
+cv::Matx33d rotationZoom(const cv::Size &imageSize, double degrees, double zoom);
+
+//! Square-pixel camera for an image of \p size, principal point at the centre.
+vpCameraParameters cameraFor(const cv::Size &size, double focalPx = 350.0);
+
+//! Pixel (u, v) of a normalized point.
+cv::Point2d toPixel(const SiftPoint &p, const vpCameraParameters &cam);
+
+//! H applied to a pixel.
+cv::Point2d apply(const cv::Matx33d &H, const cv::Point2d &p);
+
+//! Per-correspondence transfer error |H · p_desired − p_current| in pixels.
+std::vector<double> transferErrorsPx(const Correspondences &c, const cv::Matx33d &H, const vpCameraParameters &cam);
+
+//! Fraction of values strictly below \p limit (0 for an empty vector).
+double fractionBelow(const std::vector<double> &values, double limit);
+
+//! Median (of a copy); NaN for an empty vector.
+double median(std::vector<double> values);
+
+//! Angle wrapped into (−π, π].
+double wrapPi(double a);
+
+} // namespace siftvs::perception::test
+
+#endif
