@@ -1,1 +1,6 @@
-# examples are also built in CI as an external project against the installed package
+# In-tree build of the examples. CI also builds each one as an external project against the
+# installed package (scripts/test.sh), which is how a user consumes siftvs.
+add_subdirectory(servo_with_vpservo)
+if(SIFTVS_BUILD_TESTS)
+  add_test(NAME example.servo_with_vpservo COMMAND servo_with_vpservo)
+endif()

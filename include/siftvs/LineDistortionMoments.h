@@ -5,8 +5,6 @@
 #ifndef SIFTVS_LINEDISTORTIONMOMENTS_H
 #define SIFTVS_LINEDISTORTIONMOMENTS_H
 
-#include <vector>
-
 #include <Eigen/Core>
 
 #include <siftvs/AlignedCorrespondences.h>
@@ -53,10 +51,10 @@ public:
   const Row6 &betaInteraction() const { return m_betaL; }
 
 private:
-  // per-point accumulated gradients of the three pair sums with respect to p'_i
-  std::vector<Eigen::Vector2d> m_gradAlpha;
-  std::vector<Eigen::Vector2d> m_gradBeta;
-  std::vector<Eigen::Vector2d> m_gradLength;
+  // structure-of-arrays copies of the points so the pair loop vectorizes (Eigen packets)
+  Eigen::ArrayXd m_px, m_py, m_qx, m_qy;
+  // per-point accumulated gradients of the three pair sums with respect to p'_i, by component
+  Eigen::ArrayXd m_gAx, m_gAy, m_gBx, m_gBy, m_gLx, m_gLy;
   double m_alpha = 0.0;
   double m_beta = 0.0;
   double m_desiredAlpha = 0.0;

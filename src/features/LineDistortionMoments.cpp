@@ -1,68 +1,186 @@
 #include <siftvs/LineDistortionMoments.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <siftvs/Exception.h>
 
 namespace siftvs
 {
+namespace
+{
+
+// resizes an array only when it grows: capacity is kept between calls
+void ensureSize(Eigen::ArrayXd &a, Eigen::Index n)
+{
+  if (a.size() < n) {
+    a.resize(n);
+  }
+}
+
+// the six pair sums of the current and desired points
+struct PairSums
+{
+  double length = 0.0, alpha = 0.0, beta = 0.0;
+  double desiredLength = 0.0, desiredAlpha = 0.0, desiredBeta = 0.0;
+};
+
+
+// per-point gradient accumulators (alpha x, y; beta x, y; length x, y), each of n entries, zeroed
+struct PairGradients
+{
+  double *ax, *ay, *bx, *by, *lx, *ly;
+};
+
+
+// max and sqrt for scalars and Eigen packets, so pairTerms reads the same for both
+inline double maxOf(double a, double b) { return std::max(a, b); }
+inline double sqrtOf(double a) { return std::sqrt(a); }
+template <int N>
+Eigen::Array<double, N, 1> maxOf(const Eigen::Array<double, N, 1> &a, const Eigen::Array<double, N, 1> &b)
+{
+  return a.max(b);
+}
+template <int N>
+Eigen::Array<double, N, 1> sqrtOf(const Eigen::Array<double, N, 1> &a)
+{
+  return a.sqrt();
+}
+
+
+// One pair (i, j): adds its terms to the sums and gradients. Templated on the value type so the
+// same code runs on Eigen packets of kChunk pairs and on single tail pairs.
+template <typename V>
+inline void pairTerms(const V &dx, const V &dy, const V &dqx, const V &dqy, const V &cA, const V &cB, V *sum, V &ux,
+                      V &uy)
+{
+  const V len = sqrtOf(V(dx * dx + dy * dy));
+  const V lenD = sqrtOf(V(dqx * dqx + dqy * dqy));
+  sum[0] += len;
+  sum[1] += cA * len;
+  sum[2] += cB * len;
+  sum[3] += lenD;
+  sum[4] += cA * lenD;
+  sum[5] += cB * lenD;
+  // u = (p'_j - p'_i)/len: d len/d p'_j = u, d len/d p'_i = -u. A coincident pair has dx = dy = 0,
+  // so the finite 1/DBL_MIN gives u = 0 without a branch
+  const V inv = V(1.0) / maxOf(len, V(std::numeric_limits<double>::min()));
+  ux = dx * inv;
+  uy = dy * inv;
+}
+
+
+// The O(n^2) pair loop: row i against j = i+1..n-1, in fixed-size Eigen chunks (explicit SIMD
+// packets, portable) and a scalar tail.
+void accumulatePairs(Eigen::Index n, const double *px, const double *py, const double *qx, const double *qy,
+                     PairGradients g, PairSums &out)
+{
+  constexpr int kChunk = 8;
+  using Chunk = Eigen::Array<double, kChunk, 1>;
+  using CMap = Eigen::Map<const Chunk, Eigen::Unaligned>;
+  using Map = Eigen::Map<Chunk, Eigen::Unaligned>;
+  Chunk sums[6];
+  for (Chunk &c : sums) {
+    c.setZero();
+  }
+  double tail[6] = {0, 0, 0, 0, 0, 0};
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    const double pxi = px[i], pyi = py[i], qxi = qx[i], qyi = qy[i];
+    Chunk rows[6];
+    for (Chunk &c : rows) {
+      c.setZero();
+    }
+    double rowTail[6] = {0, 0, 0, 0, 0, 0};
+    Eigen::Index j = i + 1;
+    for (; j + kChunk <= n; j += kChunk) {
+      const Chunk qyj = CMap(qy + j), qxj = CMap(qx + j);
+      const Chunk cA = -(qyj + qyi), cB = -(qxj + qxi);
+      Chunk ux, uy;
+      pairTerms<Chunk>(CMap(px + j) - pxi, CMap(py + j) - pyi, qxj - qxi, qyj - qyi, cA, cB, sums, ux, uy);
+      Map(g.ax + j) += cA * ux;
+      Map(g.ay + j) += cA * uy;
+      Map(g.bx + j) += cB * ux;
+      Map(g.by + j) += cB * uy;
+      Map(g.lx + j) += ux;
+      Map(g.ly + j) += uy;
+      rows[0] += cA * ux;
+      rows[1] += cA * uy;
+      rows[2] += cB * ux;
+      rows[3] += cB * uy;
+      rows[4] += ux;
+      rows[5] += uy;
+    }
+    for (; j < n; ++j) {
+      const double cA = -(qy[j] + qyi), cB = -(qx[j] + qxi);
+      double ux, uy;
+      pairTerms<double>(px[j] - pxi, py[j] - pyi, qx[j] - qxi, qy[j] - qyi, cA, cB, tail, ux, uy);
+      g.ax[j] += cA * ux;
+      g.ay[j] += cA * uy;
+      g.bx[j] += cB * ux;
+      g.by[j] += cB * uy;
+      g.lx[j] += ux;
+      g.ly[j] += uy;
+      rowTail[0] += cA * ux;
+      rowTail[1] += cA * uy;
+      rowTail[2] += cB * ux;
+      rowTail[3] += cB * uy;
+      rowTail[4] += ux;
+      rowTail[5] += uy;
+    }
+    g.ax[i] -= rows[0].sum() + rowTail[0];
+    g.ay[i] -= rows[1].sum() + rowTail[1];
+    g.bx[i] -= rows[2].sum() + rowTail[2];
+    g.by[i] -= rows[3].sum() + rowTail[3];
+    g.lx[i] -= rows[4].sum() + rowTail[4];
+    g.ly[i] -= rows[5].sum() + rowTail[5];
+  }
+  out = PairSums{sums[0].sum() + tail[0], sums[1].sum() + tail[1], sums[2].sum() + tail[2],
+                 sums[3].sum() + tail[3], sums[4].sum() + tail[4], sums[5].sum() + tail[5]};
+}
+
+} // namespace
+
 
 // pair sums over the de-rotated current and the desired points, and their gradients
 void LineDistortionMoments::compute(const AlignedCorrespondences &aligned)
 {
-  const std::size_t n = aligned.size();
-  if (n < 2) {
+  const std::size_t count = aligned.size();
+  if (count < 2) {
     throw Exception(Exception::Code::TooFewCorrespondences,
-                    "LineDistortion: " + std::to_string(n) + " correspondences, at least 2 needed");
+                    "LineDistortion: " + std::to_string(count) + " correspondences, at least 2 needed");
   }
-  // local accumulators: written to members only after the checks pass
-  double sumL = 0.0, sumAlpha = 0.0, sumBeta = 0.0;
-  double sumLd = 0.0, sumAlphaD = 0.0, sumBetaD = 0.0;
-  m_gradAlpha.assign(n, Eigen::Vector2d::Zero());
-  m_gradBeta.assign(n, Eigen::Vector2d::Zero());
-  m_gradLength.assign(n, Eigen::Vector2d::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d pi = aligned.derotated(i);
-    const Eigen::Vector2d qi = aligned.desired(i);
-    Eigen::Vector2d gA = Eigen::Vector2d::Zero(), gB = Eigen::Vector2d::Zero(), gL = Eigen::Vector2d::Zero();
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const Eigen::Vector2d &qj = aligned.desired(j);
-      const double cA = -(qi.y() + qj.y());
-      const double cB = -(qi.x() + qj.x());
-      const Eigen::Vector2d delta = aligned.derotated(j) - pi;
-      const double len = delta.norm();
-      const double lenD = (qj - qi).norm();
-      sumL += len;
-      sumAlpha += cA * len;
-      sumBeta += cB * len;
-      sumLd += lenD;
-      sumAlphaD += cA * lenD;
-      sumBetaD += cB * lenD;
-      if (len > 0.0) {
-        const Eigen::Vector2d u = delta / len; // d len / d p'_j = u, d len / d p'_i = -u
-        m_gradAlpha[j] += cA * u;
-        m_gradBeta[j] += cB * u;
-        m_gradLength[j] += u;
-        gA -= cA * u;
-        gB -= cB * u;
-        gL -= u;
-      }
-    }
-    m_gradAlpha[i] += gA;
-    m_gradBeta[i] += gB;
-    m_gradLength[i] += gL;
+  const Eigen::Index n = static_cast<Eigen::Index>(count);
+  for (Eigen::ArrayXd *a : {&m_px, &m_py, &m_qx, &m_qy, &m_gAx, &m_gAy, &m_gBx, &m_gBy, &m_gLx, &m_gLy}) {
+    ensureSize(*a, n);
   }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
+    m_px[i] = aligned.derotated(k).x();
+    m_py[i] = aligned.derotated(k).y();
+    m_qx[i] = aligned.desired(k).x();
+    m_qy[i] = aligned.desired(k).y();
+  }
+  for (Eigen::ArrayXd *g : {&m_gAx, &m_gAy, &m_gBx, &m_gBy, &m_gLx, &m_gLy}) {
+    g->head(n).setZero();
+  }
+
+  PairSums sums;
+  accumulatePairs(n, m_px.data(), m_py.data(), m_qx.data(), m_qy.data(),
+                  {m_gAx.data(), m_gAy.data(), m_gBx.data(), m_gBy.data(), m_gLx.data(), m_gLy.data()}, sums);
+  const double sumL = sums.length, sumAlpha = sums.alpha, sumBeta = sums.beta;
+  const double sumLd = sums.desiredLength, sumAlphaD = sums.desiredAlpha, sumBetaD = sums.desiredBeta;
   if (!(sumL > 0.0) || !(sumLd > 0.0)) {
     throw Exception(Exception::Code::DegeneratePointSet, "LineDistortion: all points coincide (total line length 0)");
   }
   const double alpha = sumAlpha / sumL;
   const double beta = sumBeta / sumL;
   Row6 LA = Row6::Zero(), LB = Row6::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Matrix26 &Lp = aligned.derotatedInteraction(i);
-    LA += (m_gradAlpha[i] - alpha * m_gradLength[i]).transpose() * Lp;
-    LB += (m_gradBeta[i] - beta * m_gradLength[i]).transpose() * Lp;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Matrix26 &Lp = aligned.derotatedInteraction(static_cast<std::size_t>(i));
+    LA += (m_gAx[i] - alpha * m_gLx[i]) * Lp.row(0) + (m_gAy[i] - alpha * m_gLy[i]) * Lp.row(1);
+    LB += (m_gBx[i] - beta * m_gLx[i]) * Lp.row(0) + (m_gBy[i] - beta * m_gLy[i]) * Lp.row(1);
   }
   m_alpha = alpha;
   m_beta = beta;

@@ -1,0 +1,79 @@
+// How a ViSP application adds siftvs features to its own vpServo task.
+//
+// A synthetic textured plane stands in for the camera's SIFT matches (siftvs::perception gives the
+// same Correspondences from real images). The six decoupled 6DOF features are added once as
+// (s, s*) pairs; every iteration rebuilds them from that iteration's correspondences (their number
+// may change), then vpServo computes the twist and vpSimulatorCamera applies it.
+// Exits 0 when the camera has converged, 1 otherwise.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/robot/vpSimulatorCamera.h>
+#include <visp3/vs/vpServo.h>
+
+#include <siftvs/SyntheticScene.h>
+#include <siftvs/siftvs.h>
+
+int main()
+{
+  const double deg = M_PI / 180.0;
+  const double Zstar = 0.3; // target depth at the desired pose (m)
+
+  // the scene and the two poses: desired above the target, start displaced in 6DOF
+  const siftvs::SyntheticScene scene(siftvs::SceneOptions{});
+  const vpHomogeneousMatrix cdMo = siftvs::frontoParallelPose(Zstar);
+  const vpHomogeneousMatrix cMo0 = siftvs::displacedPose(cdMo, 0.03, -0.02, 0.04, 8 * deg, -6 * deg, 30 * deg);
+
+  // the features: each current feature is paired with its desired counterpart
+  siftvs::FeatureWeightedCentroid centroid(siftvs::Weighting::Decoupled6Dof),
+      centroidStar(siftvs::Weighting::Decoupled6Dof);
+  siftvs::FeatureMeanScale scale, scaleStar;
+  siftvs::FeatureLineDistortion distortion, distortionStar;
+  siftvs::FeatureMeanOrientation orientation, orientationStar;
+  const siftvs::PlaneDepth depth = siftvs::PlaneDepth::constant(Zstar); // constant Z*, the usual IBVS choice
+
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT); // s* moves with the dynamic weights: use L of the error
+  task.setLambda(7.5);                             // 1/s: 0.3 per 40 ms iteration
+  task.addFeature(centroid, centroidStar);
+  task.addFeature(scale, scaleStar);
+  task.addFeature(distortion, distortionStar);
+  task.addFeature(orientation, orientationStar);
+
+  vpSimulatorCamera robot;
+  robot.setSamplingTime(0.04);
+  robot.setMaxRotationVelocity(10.0);
+  robot.setPosition(cMo0.inverse()); // world frame = object frame
+
+  siftvs::AlignedCorrespondences aligned;
+  for (int k = 0; k < 100; ++k) {
+    const vpHomogeneousMatrix cMo = robot.getPosition().inverse();
+    const vpHomogeneousMatrix cdMc = cdMo * cMo.inverse();
+    const double t = cdMc.getTranslationVector().frobeniusNorm();
+    const double r = std::sqrt(vpThetaUVector(cdMc.getRotationMatrix()).sumSquare());
+    if (t < 0.5e-3 && r < 0.5 * deg) {
+      std::cout << "converged after " << k << " iterations: |t| = " << 1e3 * t << " mm, |theta u| = " << r / deg
+                << " deg" << std::endl;
+      return EXIT_SUCCESS;
+    }
+    try {
+      // one preparation (de-rotation) shared by all four features
+      aligned.build(scene.correspondences(cMo, cdMo), depth);
+      centroid.buildFrom(aligned, centroidStar);
+      scale.buildFrom(aligned, scaleStar);
+      distortion.buildFrom(aligned, distortionStar);
+      orientation.buildFrom(aligned, orientationStar);
+    }
+    catch (const siftvs::Exception &e) {
+      std::cerr << "stopping the robot: " << e.what() << std::endl;
+      robot.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.0));
+      return EXIT_FAILURE;
+    }
+    robot.setVelocity(vpRobot::CAMERA_FRAME, task.computeControlLaw());
+  }
+  std::cerr << "did not converge in 100 iterations" << std::endl;
+  return EXIT_FAILURE;
+}

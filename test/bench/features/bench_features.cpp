@@ -1,0 +1,70 @@
+// Cost of one servo iteration: all features + interaction matrix + control law (MomentServo),
+// beside ViSP's point-feature IBVS (one vpFeaturePoint per correspondence in a vpServo task) on
+// the same correspondences. n = 50, 200, 1000, 3000.
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/vs/vpServo.h>
+
+#include <siftvs/MomentServo.h>
+#include <siftvs/SyntheticScene.h>
+
+namespace
+{
+
+// correspondences of n keypoints from a displaced 6DOF pose
+siftvs::Correspondences makeCorrespondences(std::size_t n)
+{
+  siftvs::SceneOptions options;
+  options.count = n;
+  const siftvs::SyntheticScene scene(options);
+  const vpHomogeneousMatrix cdMo = siftvs::frontoParallelPose(0.3);
+  return scene.correspondences(siftvs::displacedPose(cdMo, 0.02, -0.01, 0.03, 0.1, -0.05, 0.4), cdMo);
+}
+
+// MomentServo for a scheme: de-rotation, weights, line distortion (6DOF), L, twist
+void BM_MomentServo(benchmark::State &state, siftvs::Scheme scheme)
+{
+  const siftvs::Correspondences c = makeCorrespondences(static_cast<std::size_t>(state.range(0)));
+  siftvs::MomentServo servo(scheme);
+  servo.setDesiredDepth(0.3);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(servo.computeControlLaw(c));
+  }
+  state.SetComplexityN(state.range(0));
+}
+
+// ViSP IBVS baseline: n point features, L of 2n x 6, pseudo-inverse, twist
+void BM_VispPointIbvs(benchmark::State &state)
+{
+  const siftvs::Correspondences c = makeCorrespondences(static_cast<std::size_t>(state.range(0)));
+  std::vector<vpFeaturePoint> s(c.size()), sStar(c.size());
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT);
+  task.setLambda(0.5);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    sStar[i].buildFrom(c[i].desired.x, c[i].desired.y, 0.3);
+    task.addFeature(s[i], sStar[i]);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < c.size(); ++i) { // the per-iteration update a user would do
+      s[i].buildFrom(c[i].current.x, c[i].current.y, 0.3);
+    }
+    benchmark::DoNotOptimize(task.computeControlLaw());
+  }
+  state.SetComplexityN(state.range(0));
+}
+
+BENCHMARK_CAPTURE(BM_MomentServo, Decoupled4Dof, siftvs::Scheme::Decoupled4Dof)
+    ->Arg(50)->Arg(200)->Arg(1000)->Arg(3000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MomentServo, Decoupled6Dof, siftvs::Scheme::Decoupled6Dof)
+    ->Arg(50)->Arg(200)->Arg(1000)->Arg(3000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MomentServo, Coupled6Dof, siftvs::Scheme::Coupled6Dof)
+    ->Arg(50)->Arg(200)->Arg(1000)->Arg(3000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VispPointIbvs)->Arg(50)->Arg(200)->Arg(1000)->Arg(3000)->Unit(benchmark::kMicrosecond);
+
+} // namespace
+
+BENCHMARK_MAIN();
