@@ -19,6 +19,7 @@
 #include <siftvs/PlaneDepth.h>
 #include <siftvs/SiftFeature.h>
 #include <siftvs/SiftPoint.h>
+#include <siftvs/TwistLimits.h>
 #include <siftvs/WeightedCentroidAxis.h>
 
 #endif

@@ -11,6 +11,7 @@ add_library(siftvs_features
   LineDistortionMoments.cpp
   MomentServo.cpp
   SiftFeature.cpp
+  TwistLimits.cpp
   WeightedCentroidAxis.cpp
 )
 add_library(siftvs::features ALIAS siftvs_features)

@@ -8,6 +8,7 @@
 
 #include <siftvs/CorrespondenceChecks.h>
 #include <siftvs/Exception.h>
+#include <siftvs/TwistLimits.h>
 
 namespace siftvs
 {
@@ -210,13 +211,13 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
   for (unsigned int k = 0; k < d; ++k) {
     v[six ? k : kAxes4Dof[k]] = vc[k];
   }
-  // keep the direction, respect both limits
-  const double linear = v.head<3>().norm();
-  const double angular = v.tail<3>().norm();
-  const double factor = std::min({1.0, m_maxLinear / std::max(linear, 1e-300), m_maxAngular / std::max(angular, 1e-300)});
-  v *= factor;
-  if (!v.allFinite()) {
-    throw Exception(Exception::Code::InvalidValue, who + ": non-finite twist");
+  vpColVector twist(6);
+  for (unsigned int k = 0; k < 6; ++k) {
+    twist[k] = v[k];
+  }
+  const double factor = saturateTwist(twist, m_maxLinear, m_maxAngular); // direction kept; throws on NaN
+  for (unsigned int k = 0; k < 6; ++k) {
+    v[k] = twist[k];
   }
 
   m_error = e;
@@ -224,11 +225,7 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
   m_velocity = v;
   m_saturated = factor < 1.0;
   m_lastDepth = 1.0 / depth.C;
-  vpColVector out(6);
-  for (unsigned int k = 0; k < 6; ++k) {
-    out[k] = v[k];
-  }
-  return out;
+  return twist;
 }
 
 

@@ -1,0 +1,24 @@
+/*!
+  \file TwistLimits.h
+  \brief Speed limits for a camera twist that keep its direction.
+*/
+#ifndef SIFTVS_TWISTLIMITS_H
+#define SIFTVS_TWISTLIMITS_H
+
+#include <visp3/core/vpColVector.h>
+
+namespace siftvs
+{
+
+/*!
+  \brief Scales the whole twist \p v (6: m/s, rad/s) by one factor so that |(vx, vy, vz)| <=
+  \p maxLinear and |(wx, wy, wz)| <= \p maxAngular.
+  \return the factor applied (1 when within limits).
+  \throw siftvs::Exception InvalidValue if \p v has a NaN or infinite entry, InvalidArgument for a
+  size other than 6 or non-positive limits.
+*/
+double saturateTwist(vpColVector &v, double maxLinear, double maxAngular);
+
+} // namespace siftvs
+
+#endif

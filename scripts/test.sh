@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The test command: installs missing Debian packages, builds with the `ci` preset (warnings as
+# errors), installs the package, builds and runs the example as an external project against it
+# (find_package(siftvs)), then runs the whole ctest suite.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+scripts/install-deps.sh
+
+cmake --preset ci
+cmake --build --preset ci
+cmake --install build/ci --prefix build/ci-install
+
+# a user's project: only the installed package, none of the source tree
+cmake -S examples/servo_with_vpservo -B build/example-external -G Ninja \
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root/build/ci-install"
+cmake --build build/example-external
+build/example-external/servo_with_vpservo
+
+ctest --preset ci
