@@ -7,6 +7,7 @@
 #define SIFTVS_MOMENTSERVO_H
 
 #include <array>
+#include <utility>
 #include <cstddef>
 
 #include <visp3/core/vpColVector.h>
@@ -114,6 +115,8 @@ public:
   vpColVector velocity() const;
   //! True when the last twist was scaled down to the limits.
   bool velocitySaturated() const { return m_saturated; }
+  //! Wall-clock time (ms) of the last call spent on the features and L, then on the control law.
+  std::pair<double, double> lastTimings() const { return {m_featuresMs, m_controlMs}; }
   //! Depth (m) at the principal point used in the last call.
   double lastDepth() const { return m_lastDepth; }
   //! 4 or 6.
@@ -154,6 +157,8 @@ private:
   Eigen::Matrix<double, 6, 1> m_velocity = Eigen::Matrix<double, 6, 1>::Zero();
   bool m_saturated = false;
   double m_lastDepth = 0.0;
+  double m_featuresMs = 0.0;
+  double m_controlMs = 0.0;
 };
 
 } // namespace siftvs

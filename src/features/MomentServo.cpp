@@ -1,5 +1,6 @@
 #include <siftvs/MomentServo.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -135,6 +136,7 @@ PlaneDepth MomentServo::depthFor(const Correspondences &correspondences) const
 vpColVector MomentServo::computeControlLaw(const Correspondences &correspondences)
 {
   const std::string who = "MomentServo";
+  const auto start = std::chrono::steady_clock::now();
   checkCorrespondences(correspondences, minimumCorrespondences(m_scheme), who);
   const PlaneDepth depth = depthFor(correspondences);
   m_aligned.build(correspondences, depth);
@@ -166,6 +168,8 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
   }
   e[d - 1] = wrapAngle(m_orientation.get_gamma() - m_orientationStar.get_gamma());
   L.row(d - 1) = m_orientation.errorInteractionRow(0);
+
+  const auto featuresDone = std::chrono::steady_clock::now();
 
   // the square block of the controlled axes
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Lc(d, d);
@@ -225,6 +229,9 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
   m_velocity = v;
   m_saturated = factor < 1.0;
   m_lastDepth = 1.0 / depth.C;
+  const auto done = std::chrono::steady_clock::now();
+  m_featuresMs = std::chrono::duration<double, std::milli>(featuresDone - start).count();
+  m_controlMs = std::chrono::duration<double, std::milli>(done - featuresDone).count();
   return twist;
 }
 

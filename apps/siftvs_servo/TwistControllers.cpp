@@ -1,0 +1,288 @@
+#include "TwistControllers.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <visp3/core/vpMomentCommon.h>
+#include <visp3/core/vpMomentObject.h>
+#include <visp3/core/vpPoint.h>
+#include <visp3/visual_features/vpFeatureMomentCommon.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/vs/vpServo.h>
+
+#include <siftvs/Exception.h>
+#include <siftvs/MomentServo.h>
+#include <siftvs/TwistLimits.h>
+
+namespace siftvs::servo
+{
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+// ms between two time points
+double milliseconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+
+// the camera axes a 4DOF task may use: (vx, vy, vz, wz)
+vpColVector fourDofMask()
+{
+  vpColVector mask(6, 1.0);
+  mask[3] = 0.0;
+  mask[4] = 0.0;
+  return mask;
+}
+
+
+// throws unless the twist is finite, then applies the limits
+vpColVector limited(vpColVector v, const ControllerConfig &config)
+{
+  saturateTwist(v, config.maxLinear, config.maxAngular);
+  return v;
+}
+
+
+//---------------------------------- SIFT moments (this library) ----------------------------------
+
+// MomentServo behind the common interface
+class SiftMomentController : public TwistController
+{
+public:
+  // a MomentServo for the scheme and controller of config
+  explicit SiftMomentController(const ControllerConfig &config)
+    : m_servo(schemeFor(config), config.oneToOne ? Controller::OneToOne : Controller::FullInteraction),
+      m_dof(config.dof)
+  {
+    m_servo.setLambda(config.gain);
+    m_servo.setDesiredDepth(config.desiredDepth);
+    m_servo.setVelocityLimits(config.maxLinear, config.maxAngular);
+  }
+
+  vpColVector computeControlLaw(const Correspondences &c) override { return m_servo.computeControlLaw(c); }
+
+  vpColVector error() const override { return m_servo.error(); }
+
+  std::pair<double, double> lastTimings() const override { return m_servo.lastTimings(); }
+
+  std::vector<std::string> featureNames() const override
+  {
+    if (m_dof == 4) {
+      return {"f_x", "f_y", "f_z", "f_gamma"};
+    }
+    return {"f_x", "f_y", "f_z", "f_alpha", "f_beta", "f_gamma"};
+  }
+
+private:
+  // the MomentServo scheme of a configuration
+  static Scheme schemeFor(const ControllerConfig &config)
+  {
+    const bool decoupled = config.scheme == FeatureScheme::Decoupled;
+    if (config.dof == 4) {
+      return decoupled ? Scheme::Decoupled4Dof : Scheme::Coupled4Dof;
+    }
+    return decoupled ? Scheme::Decoupled6Dof : Scheme::Coupled6Dof;
+  }
+
+  MomentServo m_servo;
+  int m_dof;
+};
+
+
+//---------------------------------- ViSP point IBVS ----------------------------------
+
+// one vpFeaturePoint per correspondence, depth Z* for all, L of the current features
+class PointIbvsController : public TwistController
+{
+public:
+  explicit PointIbvsController(const ControllerConfig &config) : m_config(config) {}
+
+  // a new task each call: the number of points changes and vpServo cannot remove features
+  vpColVector computeControlLaw(const Correspondences &c) override
+  {
+    if (c.size() < 4) {
+      throw Exception(Exception::Code::TooFewCorrespondences,
+                      "point IBVS: " + std::to_string(c.size()) + " correspondences, at least 4 needed");
+    }
+    m_current.resize(c.size());
+    m_desired.resize(c.size());
+    vpServo task;
+    task.setServo(vpServo::EYEINHAND_CAMERA);
+    task.setInteractionMatrixType(vpServo::CURRENT);
+    task.setLambda(m_config.gain);
+    if (m_config.dof == 4) {
+      task.setCameraDoF(fourDofMask());
+    }
+    const auto start = Clock::now();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      m_current[i].buildFrom(c[i].current.x, c[i].current.y, m_config.desiredDepth);
+      m_desired[i].buildFrom(c[i].desired.x, c[i].desired.y, m_config.desiredDepth);
+      task.addFeature(m_current[i], m_desired[i]);
+    }
+    const auto built = Clock::now();
+    const vpColVector v = limited(task.computeControlLaw(), m_config);
+    m_error = task.getError();
+    m_timings = {milliseconds(start, built), milliseconds(built, Clock::now())};
+    return v;
+  }
+
+  std::pair<double, double> lastTimings() const override { return m_timings; }
+
+  vpColVector error() const override { return m_error; }
+
+  std::vector<std::string> featureNames() const override { return {}; }
+
+private:
+  ControllerConfig m_config;
+  std::vector<vpFeaturePoint> m_current, m_desired;
+  vpColVector m_error;
+  std::pair<double, double> m_timings{0.0, 0.0};
+};
+
+
+//---------------------------------- ViSP image moments ----------------------------------
+
+// Tahri-Chaumette moments of the matched points as a discrete object: [xn yn an (Px Py) alpha],
+// the desired object rebuilt from the same correspondences every call, L = (L(s) + L(s*))/2
+class MomentsBaselineController : public TwistController
+{
+public:
+  explicit MomentsBaselineController(const ControllerConfig &config) : m_config(config) {}
+
+  vpColVector computeControlLaw(const Correspondences &c) override
+  {
+    if (c.size() < 5) {
+      throw Exception(Exception::Code::TooFewCorrespondences,
+                      "moments baseline: " + std::to_string(c.size()) + " correspondences, at least 5 needed");
+    }
+    const auto start = Clock::now();
+    std::vector<vpPoint> current(c.size()), desired(c.size());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      current[i].set_x(c[i].current.x);
+      current[i].set_y(c[i].current.y);
+      desired[i].set_x(c[i].desired.x);
+      desired[i].set_y(c[i].desired.y);
+    }
+    vpMomentObject object(6), objectStar(6);
+    object.setType(vpMomentObject::DISCRETE);
+    objectStar.setType(vpMomentObject::DISCRETE);
+    object.fromVector(current);
+    objectStar.fromVector(desired);
+    const double Zstar = m_config.desiredDepth;
+    vpMomentCommon db(vpMomentCommon::getSurface(objectStar), vpMomentCommon::getMu3(objectStar),
+                      vpMomentCommon::getAlpha(objectStar), Zstar);
+    vpMomentCommon dbStar(vpMomentCommon::getSurface(objectStar), vpMomentCommon::getMu3(objectStar),
+                          vpMomentCommon::getAlpha(objectStar), Zstar);
+    vpFeatureMomentCommon features(db), featuresStar(dbStar);
+    db.updateAll(object);
+    dbStar.updateAll(objectStar);
+    features.updateAll(0.0, 0.0, 1.0 / Zstar);
+    featuresStar.updateAll(0.0, 0.0, 1.0 / Zstar);
+
+    vpServo task;
+    task.setServo(vpServo::EYEINHAND_CAMERA);
+    task.setInteractionMatrixType(vpServo::MEAN); // CURRENT fails from large starts (reference §2)
+    task.setLambda(m_config.gain);
+    task.addFeature(features.getFeatureGravityNormalized(), featuresStar.getFeatureGravityNormalized());
+    task.addFeature(features.getFeatureAn(), featuresStar.getFeatureAn());
+    if (m_config.dof == 6) {
+      task.addFeature(features.getFeatureCInvariant(), featuresStar.getFeatureCInvariant(),
+                      vpFeatureMomentCInvariant::selectPx() | vpFeatureMomentCInvariant::selectPy());
+    }
+    else {
+      task.setCameraDoF(fourDofMask());
+    }
+    task.addFeature(features.getFeatureAlpha(), featuresStar.getFeatureAlpha());
+    const auto built = Clock::now();
+    const vpColVector v = limited(task.computeControlLaw(), m_config);
+    m_error = task.getError();
+    m_timings = {milliseconds(start, built), milliseconds(built, Clock::now())};
+    return v;
+  }
+
+  std::pair<double, double> lastTimings() const override { return m_timings; }
+
+  vpColVector error() const override { return m_error; }
+
+  std::vector<std::string> featureNames() const override
+  {
+    if (m_config.dof == 4) {
+      return {"xn", "yn", "an", "alpha"};
+    }
+    return {"xn", "yn", "an", "Px", "Py", "alpha"};
+  }
+
+private:
+  ControllerConfig m_config;
+  vpColVector m_error;
+  std::pair<double, double> m_timings{0.0, 0.0};
+};
+
+} // namespace
+
+
+// the controller for a configuration
+std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
+{
+  if (config.dof != 4 && config.dof != 6) {
+    throw Exception(Exception::Code::InvalidArgument, "--dof must be 4 or 6");
+  }
+  if (!(config.gain > 0.0) || !(config.desiredDepth > 0.0)) {
+    throw Exception(Exception::Code::InvalidArgument, "the gain and the desired depth must be > 0");
+  }
+  switch (config.scheme) {
+  case FeatureScheme::Decoupled:
+  case FeatureScheme::Coupled:
+    return std::make_unique<SiftMomentController>(config);
+  case FeatureScheme::Points:
+  case FeatureScheme::Moments:
+    if (config.oneToOne) {
+      throw Exception(Exception::Code::InvalidArgument,
+                      "--controller one-to-one applies to the SIFT-moment schemes (decoupled, coupled) only");
+    }
+    if (config.scheme == FeatureScheme::Points) {
+      return std::make_unique<PointIbvsController>(config);
+    }
+    return std::make_unique<MomentsBaselineController>(config);
+  }
+  throw Exception(Exception::Code::InvalidArgument, "unknown scheme");
+}
+
+
+// command-line name to scheme
+FeatureScheme parseScheme(const std::string &name)
+{
+  if (name == "decoupled") {
+    return FeatureScheme::Decoupled;
+  }
+  if (name == "coupled") {
+    return FeatureScheme::Coupled;
+  }
+  if (name == "points") {
+    return FeatureScheme::Points;
+  }
+  if (name == "moments") {
+    return FeatureScheme::Moments;
+  }
+  throw Exception(Exception::Code::InvalidArgument,
+                  "unknown scheme '" + name + "' (decoupled, coupled, points or moments)");
+}
+
+
+// scheme to command-line name
+std::string schemeName(FeatureScheme scheme)
+{
+  switch (scheme) {
+  case FeatureScheme::Decoupled:
+    return "decoupled";
+  case FeatureScheme::Coupled:
+    return "coupled";
+  case FeatureScheme::Points:
+    return "points";
+  case FeatureScheme::Moments:
+    return "moments";
+  }
+  return "?";
+}
+
+} // namespace siftvs::servo
