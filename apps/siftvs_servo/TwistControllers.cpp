@@ -142,7 +142,8 @@ private:
 
 //---------------------------------- ViSP image moments ----------------------------------
 
-// Tahri-Chaumette moments of the matched points as a discrete object: [xn yn an (Px Py) alpha],
+// Tahri-Chaumette moments of the matched points as a discrete object: [xn yn an (C4 C6) alpha] (the
+// invariants of ViSP's servoMomentPoints example; with Px, Py it diverged from a 20 deg roll),
 // the desired object rebuilt from the same correspondences every call, L = (L(s) + L(s*))/2
 class MomentsBaselineController : public TwistController
 {
@@ -187,7 +188,7 @@ public:
     task.addFeature(features.getFeatureAn(), featuresStar.getFeatureAn());
     if (m_config.dof == 6) {
       task.addFeature(features.getFeatureCInvariant(), featuresStar.getFeatureCInvariant(),
-                      vpFeatureMomentCInvariant::selectPx() | vpFeatureMomentCInvariant::selectPy());
+                      vpFeatureMomentCInvariant::selectC4() | vpFeatureMomentCInvariant::selectC6());
     }
     else {
       task.setCameraDoF(fourDofMask());
@@ -209,7 +210,7 @@ public:
     if (m_config.dof == 4) {
       return {"xn", "yn", "an", "alpha"};
     }
-    return {"xn", "yn", "an", "Px", "Py", "alpha"};
+    return {"xn", "yn", "an", "C4", "C6", "alpha"};
   }
 
 private:

@@ -1,0 +1,27 @@
+# Tests of the Python figure and report scripts (scripts/plot_run.py, scripts/paper_figures.py).
+# They need Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy; a `python3` earlier
+# on PATH (e.g. pyenv's) usually lacks matplotlib, so only /usr/bin is searched.
+find_program(SIFTVS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+set(_siftvs_plotting_ok FALSE)
+if(SIFTVS_PYTHON3)
+  execute_process(
+    COMMAND ${SIFTVS_PYTHON3} -c "import numpy, matplotlib"
+    RESULT_VARIABLE _siftvs_mpl_result
+    OUTPUT_QUIET ERROR_QUIET)
+  if(_siftvs_mpl_result EQUAL 0)
+    set(_siftvs_plotting_ok TRUE)
+  endif()
+endif()
+
+if(_siftvs_plotting_ok)
+  add_test(NAME scripts.plotting
+    COMMAND ${SIFTVS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_plotting.py)
+  set_tests_properties(scripts.plotting PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts;MPLBACKEND=Agg"
+    LABELS scripts
+    TIMEOUT 120)
+else()
+  message(WARNING "scripts.plotting test skipped: /usr/bin/python3 with numpy and matplotlib "
+                  "not found (apt-get install python3-matplotlib python3-numpy)")
+endif()

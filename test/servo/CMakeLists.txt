@@ -1,0 +1,24 @@
+siftvs_add_gtest(test_twist_controllers SOURCES test_twist_controllers.cpp LIBS siftvs_servo_core siftvs::synthetic)
+siftvs_add_gtest(test_run_log SOURCES test_run_log.cpp LIBS siftvs_servo_core)
+siftvs_add_gtest(test_servo_run SOURCES test_servo_run.cpp LIBS siftvs_servo_core PROPERTIES LABELS closed_loop)
+
+# the command line: wrong arguments exit 2 with usage, a blank target exits 1 with a message
+set(servo $<TARGET_FILE:siftvs_servo>)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+function(servo_cli_test name code regex)
+  add_test(NAME servo_cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECTED_CODE=${code} "-DREGEX=${regex}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+servo_cli_test(no_arguments 2 "required" ${servo})
+servo_cli_test(bad_dof 2 "dof" ${servo} --scene free --dof 5 --scheme decoupled --initial "0 0 0 0 0 0" --out ${out})
+servo_cli_test(bad_initial 2 "6 numbers" ${servo} --scene free --dof 4 --scheme decoupled --initial "1 2 3" --out ${out})
+servo_cli_test(bad_scheme 2 "scheme" ${servo} --scene free --dof 4 --scheme hybrid --initial "0 0 0 0 0 0" --out ${out})
+servo_cli_test(missing_texture 2 "texture" ${servo} --scene free --dof 4 --scheme decoupled --initial "0 0 0 0 0 0"
+  --texture /nonexistent.png --out ${out})
+servo_cli_test(one_to_one_baseline 2 "one-to-one" ${servo} --scene free --dof 4 --scheme points --controller one-to-one
+  --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+servo_cli_test(missing_scene 1 "scene.xml|No such|cannot" ${servo} --scene /nonexistent/scene.xml --dof 4
+  --scheme decoupled --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+servo_cli_test(katana_six_dof 2 "5 joints" ${servo} --scene katana --dof 6 --scheme decoupled --initial "0 0 0 0 0 0"
+  --out ${out} --no-plots)

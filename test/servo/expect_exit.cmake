@@ -1,0 +1,9 @@
+# Runs COMMAND (a ;-list) and checks its exit code and, optionally, that its output matches REGEX.
+# cmake -DCOMMAND=... -DEXPECTED_CODE=2 [-DREGEX=...] -P expect_exit.cmake
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code STREQUAL EXPECTED_CODE)
+  message(FATAL_ERROR "exit code ${code}, expected ${EXPECTED_CODE}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(DEFINED REGEX AND NOT "${out}${err}" MATCHES "${REGEX}")
+  message(FATAL_ERROR "output does not match '${REGEX}'\nstdout: ${out}\nstderr: ${err}")
+endif()
