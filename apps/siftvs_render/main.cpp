@@ -1,0 +1,229 @@
+// siftvs_render: writes the image a scene's servo camera sees, optionally displaced from the
+// scene's reference pose, without any display (MuJoCo + OSMesa).
+#include <siftvs/Exception.h>
+#include <siftvs/sim/CameraModel.h>
+#include <siftvs/sim/FreeCamera.h>
+#include <siftvs/sim/KatanaArm.h>
+#include <siftvs/sim/Model.h>
+#include <siftvs/sim/ModelPaths.h>
+#include <siftvs/sim/PoseDisplacement.h>
+#include <siftvs/sim/Renderer.h>
+#include <siftvs/sim/Scene.h>
+#include <siftvs/sim/Texture.h>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <string>
+
+namespace
+{
+
+using namespace siftvs::sim;
+
+constexpr int kExitRuntimeError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kMaxSide = 8192;
+// Depth beyond this fraction of zfar is background (0.7 zfar behind the skybox, zfar otherwise).
+constexpr double kBackgroundFraction = 0.69;
+// Reachability tolerances reported for the Katana's 5-joint inverse kinematics.
+constexpr double kIkTranslationTolerance = 1e-4; // m
+constexpr double kIkRotationTolerance = 1e-3;    // rad
+
+// Command-line settings.
+struct Arguments
+{
+  std::string scene;
+  std::string texture;
+  std::string pose;
+  std::string out;
+  std::string depth;
+  std::string camera;
+  std::string keyframe = names::kReferenceKey;
+  int width = 640;
+  int height = 480;
+  bool quality = false;
+};
+
+// "katana" and "free" name the shipped scenes; anything else is a path.
+std::string resolveScene(const std::string &scene)
+{
+  if (scene == "katana")
+    return scenePath(SceneKind::Katana);
+  if (scene == "free")
+    return scenePath(SceneKind::FreeCamera);
+  return scene;
+}
+
+// Lower-case extension of a path, with its dot.
+std::string extensionOf(const std::string &path)
+{
+  const std::size_t dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  for (char &c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// A float32 .npy file (format 1.0), row-major height x width.
+void writeNpy(const std::string &path, const cv::Mat &depth)
+{
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(depth.rows) + ", " +
+                       std::to_string(depth.cols) + "), }";
+  // Magic (6) + version (2) + header length (2) + header must be a multiple of 64, ending in '\n'.
+  while ((10 + header.size() + 1) % 64 != 0)
+    header += ' ';
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  const auto len = static_cast<std::uint16_t>(header.size());
+  out.write("\x93NUMPY\x01\x00", 8);
+  out.put(static_cast<char>(len & 0xff));
+  out.put(static_cast<char>(len >> 8));
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  out.write(reinterpret_cast<const char *>(depth.ptr<float>()),
+            static_cast<std::streamsize>(depth.total() * sizeof(float)));
+  if (!out)
+    throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
+}
+
+// .png: 16-bit millimetres, 0 = no hit; .tif/.tiff/.npy: 32-bit float metres, NaN = no hit.
+void writeDepth(const std::string &path, const cv::Mat &depth, double zFar)
+{
+  const std::string ext = extensionOf(path);
+  const float background = static_cast<float>(kBackgroundFraction * zFar);
+  if (ext == ".png") {
+    cv::Mat mm(depth.size(), CV_16UC1);
+    for (int v = 0; v < depth.rows; ++v)
+      for (int u = 0; u < depth.cols; ++u) {
+        const float z = depth.at<float>(v, u);
+        const double value = z >= background ? 0.0 : std::round(z * 1000.0);
+        mm.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::min(value, 65535.0));
+      }
+    if (!cv::imwrite(path, mm))
+      throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
+    return;
+  }
+  cv::Mat metres = depth.clone();
+  metres.setTo(std::numeric_limits<float>::quiet_NaN(), depth >= background);
+  if (ext == ".npy") {
+    writeNpy(path, metres);
+  } else if (ext == ".tif" || ext == ".tiff") {
+    if (!cv::imwrite(path, metres))
+      throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
+  } else {
+    throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument,
+                            "--depth: unknown format '" + ext + "' (use .png, .tif, .tiff or .npy)");
+  }
+}
+
+// Puts the camera at wMc: through the mocap body, or the Katana's inverse kinematics.
+void placeCamera(Model &model, int camId, const vpHomogeneousMatrix &wMc)
+{
+  const mjModel *m = model.model();
+  if (m->body_mocapid[m->cam_bodyid[camId]] >= 0) {
+    FreeCamera camera(model, mj_id2name(m, mjOBJ_CAMERA, camId));
+    camera.setPose(wMc);
+    return;
+  }
+  if (model.findId(mjOBJ_JOINT, "katana/motor1_pan") >= 0) {
+    KatanaOptions options;
+    options.cameraName = mj_id2name(m, mjOBJ_CAMERA, camId);
+    KatanaArm arm(model, options);
+    const IkResult ik = arm.moveCameraTo(wMc);
+    if (ik.translationError > kIkTranslationTolerance || ik.rotationError > kIkRotationTolerance)
+      std::cerr << "siftvs_render: warning: the Katana cannot reach this pose exactly (5 joints); residual "
+                << ik.translationError * 1e3 << " mm, " << ik.rotationError * 180.0 / M_PI << " deg\n";
+    return;
+  }
+  throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument,
+                          "--pose: the camera is neither on a mocap body nor on the Katana");
+}
+
+// Loads, positions, renders and writes.
+int run(const Arguments &args)
+{
+  Model model(resolveScene(args.scene));
+  int camId = args.camera.empty() ? servoCameraId(model) : model.id(mjOBJ_CAMERA, args.camera);
+  if (camId < 0)
+    throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument, "the scene has no camera");
+  const bool hasKey = model.findId(mjOBJ_KEY, args.keyframe) >= 0;
+  if (hasKey)
+    model.resetToKeyframe(args.keyframe);
+  else if (args.keyframe != names::kReferenceKey)
+    model.id(mjOBJ_KEY, args.keyframe); // throws: an explicitly named keyframe must exist
+  if (!args.pose.empty()) {
+    const vpHomogeneousMatrix cref_M_c = displacementFromString(args.pose);
+    placeCamera(model, camId, cameraPose(*model.data(), camId) * cref_M_c);
+  }
+  if (!args.texture.empty()) {
+    const int tex = targetGeometry(model).textureId;
+    if (tex < 0)
+      throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument, "--texture: the scene's target has no texture");
+    replaceTexture(*model.model(), tex, args.texture);
+  }
+  RenderOptions options;
+  options.width = args.width;
+  options.height = args.height;
+  options.quality = args.quality;
+  Renderer renderer(model.model(), options);
+  cv::Mat bgr;
+  cv::Mat depth;
+  renderer.renderBgr(model.data(), camId, bgr);
+  if (!cv::imwrite(args.out, bgr))
+    throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + args.out + "'");
+  if (!args.depth.empty()) {
+    renderer.renderDepth(model.data(), camId, depth);
+    writeDepth(args.depth, depth, renderer.zFar());
+  }
+  return 0;
+}
+
+} // namespace
+
+// Parses the command line; usage errors print the help and return 2.
+int main(int argc, char **argv)
+{
+  CLI::App app{"siftvs_render: write the image (and depth) a scene's camera sees, headless (MuJoCo + OSMesa).\n"
+               "--pose displaces the camera from the scene's reference pose (keyframe 'reference'): dx dy dz in mm\n"
+               "and rx ry rz in deg, all in the reference camera frame (x right, y down, z forward), rotation\n"
+               "R = Rx(rx) Ry(ry) Rz(rz); the camera is put at wMc_ref * [R t]."};
+  Arguments args;
+  app.add_option("--scene", args.scene, "katana, free, or an MJCF file")->required();
+  app.add_option("--texture", args.texture, "image (PNG, JPEG, ...) replacing the target texture");
+  app.add_option("--width", args.width, "image width in pixels")->check(CLI::Range(1, kMaxSide));
+  app.add_option("--height", args.height, "image height in pixels")->check(CLI::Range(1, kMaxSide));
+  app.add_option("--pose", args.pose, "\"dx dy dz rx ry rz\": displacement, mm and deg");
+  app.add_option("--out", args.out, "output colour image (.png, .jpg, ...)")->required();
+  app.add_option("--depth", args.depth,
+                 "output depth: .png (16-bit mm, 0 = none), .tif/.tiff or .npy (float32 m, NaN = none)");
+  app.add_option("--camera", args.camera, "camera name (default: eye_in_hand, free_camera, or the first)");
+  app.add_option("--keyframe", args.keyframe, "keyframe of the reference pose")->capture_default_str();
+  app.add_flag("--quality", args.quality, "multisampling, shadows, reflections, skybox (slower)");
+  try {
+    app.parse(argc, argv);
+    if (!args.pose.empty())
+      siftvs::sim::parseDisplacement(args.pose);
+  } catch (const CLI::CallForHelp &) {
+    std::cout << app.help();
+    return 0;
+  } catch (const CLI::ParseError &e) {
+    std::cerr << "siftvs_render: " << e.what() << "\n\n" << app.help();
+    return kExitUsage;
+  } catch (const siftvs::Exception &e) {
+    std::cerr << "siftvs_render: --pose: " << e.what() << "\n\n" << app.help();
+    return kExitUsage;
+  }
+  try {
+    return run(args);
+  } catch (const siftvs::Exception &e) {
+    std::cerr << "siftvs_render: " << e.what() << '\n';
+    return e.code() == siftvs::Exception::Code::InvalidArgument ? kExitUsage : kExitRuntimeError;
+  }
+}
