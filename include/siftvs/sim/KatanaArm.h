@@ -31,8 +31,8 @@ struct KatanaOptions
   std::string cameraName = names::kKatanaCamera; //!< the eye-in-hand camera
   /*! Damping lambda of the damped least squares q_dot = (J^T J + lambda^2 I)^-1 J^T v_c. J mixes
       m/rad (linear rows) and rad/rad (angular rows); at the reference pose its smallest singular
-      value is about 0.1, so 1e-3 biases the solution by about 1e-4 relative while keeping it bounded
-      near singularities. */
+      value is 0.077, so 1e-3 biases the solution by about 2e-4 relative (lambda^2 / sigma^2) while
+      keeping it bounded near singularities. */
   double damping = 1e-3;
   //! Distance in rad kept from each joint's position limit when commanding motions.
   double limitMargin = 0.01;

@@ -1,0 +1,79 @@
+#include <siftvs/sim/Texture.h>
+
+#include <siftvs/Exception.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstring>
+#include <string>
+
+namespace siftvs::sim
+{
+namespace
+{
+
+// Throws unless texId names a 2d texture of m.
+void checkTexture(const mjModel &m, int texId)
+{
+  if (texId < 0 || texId >= m.ntex || m.tex_type[texId] != mjTEXTURE_2D)
+    throw Exception(Exception::Code::InvalidArgument,
+                    "siftvs::sim::replaceTexture: texture id " + std::to_string(texId) + " is not a 2d texture");
+}
+
+} // namespace
+
+// Convert to RGB, resize, copy into tex_rgb.
+void replaceTexture(mjModel &m, int texId, const cv::Mat &image)
+{
+  checkTexture(m, texId);
+  if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3 && image.channels() != 4))
+    throw Exception(Exception::Code::InvalidArgument,
+                    "siftvs::sim::replaceTexture: need a non-empty 8-bit image with 1, 3 or 4 channels");
+  cv::Mat rgb;
+  switch (image.channels()) {
+  case 1:
+    cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
+    break;
+  case 3:
+    cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+    break;
+  default:
+    cv::cvtColor(image, rgb, cv::COLOR_BGRA2RGB);
+    break;
+  }
+  const int w = m.tex_width[texId];
+  const int h = m.tex_height[texId];
+  if (rgb.cols != w || rgb.rows != h) {
+    const bool shrinking = rgb.cols > w || rgb.rows > h;
+    cv::Mat resized;
+    cv::resize(rgb, resized, cv::Size(w, h), 0.0, 0.0, shrinking ? cv::INTER_AREA : cv::INTER_LINEAR);
+    rgb = resized;
+  }
+  if (!rgb.isContinuous())
+    rgb = rgb.clone();
+  std::memcpy(m.tex_rgb + m.tex_adr[texId], rgb.data, static_cast<std::size_t>(3) * w * h);
+}
+
+// IMREAD_COLOR drops alpha and expands grey, so every decodable file becomes 3-channel BGR.
+void replaceTexture(mjModel &m, int texId, const std::string &imagePath)
+{
+  checkTexture(m, texId);
+  const cv::Mat image = cv::imread(imagePath, cv::IMREAD_COLOR);
+  if (image.empty())
+    throw Exception(Exception::Code::IoError,
+                    "siftvs::sim::replaceTexture: cannot read image '" + imagePath + "' (missing or not decodable)");
+  replaceTexture(m, texId, image);
+}
+
+// tex_rgb is RGB, top row first.
+cv::Mat textureImage(const mjModel &m, int texId)
+{
+  checkTexture(m, texId);
+  const cv::Mat rgb(m.tex_height[texId], m.tex_width[texId], CV_8UC3, m.tex_rgb + m.tex_adr[texId]);
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+} // namespace siftvs::sim
