@@ -403,13 +403,14 @@ def save_figure(fig, path):
 
 
 def feature_label(name):
-    """Mathtext for the paper's feature names ('f_gamma' -> $f_\\gamma$); other names unchanged."""
+    """Mathtext for the paper's feature names ('f_gamma' -> f with the subscript 'gamma'); others unchanged."""
     if name.startswith("f_"):
         sub = name[2:]
         if sub in ("x", "y", "z"):
             return f"$f_{sub}$"
         if sub in _GREEK:
-            return f"$f_{_GREEK[sub]}$"
+            # spelled out: at legend size mathtext's italic gamma reads like a y
+            return f"$f_{{\\mathrm{{{sub}}}}}$"
     return name
 
 

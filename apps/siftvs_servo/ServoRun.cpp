@@ -220,7 +220,11 @@ void taskError(const vpHomogeneousMatrix &wMcRef, const vpHomogeneousMatrix &wMc
 nlohmann::json configJson(const RunConfig &c, double Zstar)
 {
   const sim::Displacement &d = c.initial;
+  const sim::Displacement &ref = c.reference;
   return {{"scene", c.scene},
+          {"reference", std::to_string(ref.dx_mm) + " " + std::to_string(ref.dy_mm) + " " + std::to_string(ref.dz_mm) +
+                            " " + std::to_string(ref.rx_deg) + " " + std::to_string(ref.ry_deg) + " " +
+                            std::to_string(ref.rz_deg)},
           {"dof", c.controller.dof},
           {"scheme", schemeName(c.controller.scheme)},
           {"controller", c.controller.oneToOne ? "one-to-one" : "full"},
@@ -271,7 +275,8 @@ RunOutcome runServo(const RunConfig &config)
   const vpCameraParameters cam = renderer.cameraParameters(camId);
 
   // reference pose, desired depth, reference image and its SIFT
-  const vpHomogeneousMatrix wMcRef = katana ? robot->wMc() : sim::referenceCameraPose(model, camId);
+  const vpHomogeneousMatrix wMcScene = katana ? robot->wMc() : sim::referenceCameraPose(model, camId);
+  const vpHomogeneousMatrix wMcRef = wMcScene * sim::displacementToPose(config.reference);
   robot->moveTo(wMcRef);
   model.forward();
   const vpHomogeneousMatrix wMo = sim::targetGeometry(model).wMo;

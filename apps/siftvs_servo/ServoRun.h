@@ -19,6 +19,7 @@ struct RunConfig
 {
   std::string scene = "katana";     //!< "katana", "free" or a scene XML path
   std::string texture;              //!< replacement target texture (PNG/JPEG), or empty
+  sim::Displacement reference;      //!< reference pose moved from the scene's (mm, deg), e.g. off-centre
   sim::Displacement initial;        //!< start displacement from the reference pose (mm, deg)
   ControllerConfig controller;      //!< scheme, DOF, gain...
   int maxIterations = 150;          //!< stop after this many iterations

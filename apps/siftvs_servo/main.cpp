@@ -19,7 +19,7 @@ int main(int argc, char **argv)
   using namespace siftvs::servo;
   CLI::App app{"siftvs_servo: visual servoing with weighted moments of SIFT features, in MuJoCo"};
   RunConfig config;
-  std::string scheme = "decoupled", controllerName = "full", initial;
+  std::string scheme = "decoupled", controllerName = "full", initial, reference = "0 0 0 0 0 0";
   bool noPlots = false;
   config.plotScript = SIFTVS_PLOT_SCRIPT;
 
@@ -34,6 +34,9 @@ int main(int argc, char **argv)
                  "start displacement from the reference pose: \"dx dy dz rx ry rz\", mm and deg, in the "
                  "reference camera frame, rotation Rx Ry Rz (as siftvs_render --pose)")
       ->required();
+  app.add_option("--reference", reference,
+                 "move the reference pose from the scene's: \"dx dy dz rx ry rz\" (mm, deg), e.g. to put the "
+                 "target off-centre as in the paper's Figure 2");
   app.add_option("--texture", config.texture, "replacement target texture (PNG or JPEG)")->check(CLI::ExistingFile);
   app.add_option("--gain", config.controller.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
       ->check(CLI::PositiveNumber);
@@ -58,6 +61,7 @@ int main(int argc, char **argv)
   try {
     app.parse(argc, argv);
     config.initial = siftvs::sim::parseDisplacement(initial);
+    config.reference = siftvs::sim::parseDisplacement(reference);
     config.controller.scheme = parseScheme(scheme);
     config.controller.oneToOne = controllerName == "one-to-one";
   }
