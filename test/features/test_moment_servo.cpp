@@ -201,7 +201,7 @@ TEST(MomentServo, HalfTurnAboutTheOpticalAxisConvergesWithoutRetreat)
   for (Scheme scheme : {Scheme::Decoupled4Dof, Scheme::Decoupled6Dof, Scheme::Coupled4Dof}) {
     MomentServo servo = makeServo(scheme);
     const SyntheticLoopResult r =
-        runSyntheticServo(scene, servo, cdMo, displacedPose(cdMo, 0, 0, 0, 0, 0, 179.0 * kDeg), loopOptions());
+        runSyntheticServo(scene, servo, cdMo, displacedPose(cdMo, 0, 0, 0, 0, 0, 180.0 * kDeg), loopOptions());
     EXPECT_TRUE(r.converged) << r.stopReason;
     EXPECT_LT(maxAbsTranslation(r, 2), 1e-3) << "camera retreat along z";
     EXPECT_LT(maxAbsTranslation(r, 0), 1e-3);
