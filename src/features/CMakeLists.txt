@@ -9,6 +9,7 @@ add_library(siftvs_features
   KeyPointConversion.cpp
   KeypointKinematics.cpp
   LineDistortionMoments.cpp
+  LineDistortionPairsAvx2.cpp
   MomentServo.cpp
   SiftFeature.cpp
   TwistLimits.cpp

@@ -7,6 +7,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "LineDistortionPairs.h"
+
 namespace siftvs
 {
 namespace
@@ -19,21 +21,6 @@ void ensureSize(Eigen::ArrayXd &a, Eigen::Index n)
     a.resize(n);
   }
 }
-
-// the six pair sums of the current and desired points
-struct PairSums
-{
-  double length = 0.0, alpha = 0.0, beta = 0.0;
-  double desiredLength = 0.0, desiredAlpha = 0.0, desiredBeta = 0.0;
-};
-
-
-// per-point gradient accumulators (alpha x, y; beta x, y; length x, y), each of n entries, zeroed
-struct PairGradients
-{
-  double *ax, *ay, *bx, *by, *lx, *ly;
-};
-
 
 // max and sqrt for scalars and Eigen packets, so pairTerms reads the same for both
 inline double maxOf(double a, double b) { return std::max(a, b); }
@@ -72,10 +59,29 @@ inline void pairTerms(const V &dx, const V &dy, const V &dqx, const V &dqy, cons
 }
 
 
-// The O(n^2) pair loop: row i against j = i+1..n-1, in fixed-size Eigen chunks (explicit SIMD
-// packets, portable) and a scalar tail.
+
+// the AVX2 + FMA kernel where the CPU has it (4 pairs per instruction), else the portable one
 void accumulatePairs(Eigen::Index n, const double *px, const double *py, const double *qx, const double *qy,
-                     PairGradients g, PairSums &out)
+                     detail::PairGradients g, detail::PairSums &out)
+{
+  if (detail::haveAvx2Fma()) {
+    detail::accumulatePairsAvx2(static_cast<long>(n), px, py, qx, qy, g, out);
+  }
+  else {
+    detail::accumulatePairsPortable(static_cast<long>(n), px, py, qx, qy, g, out);
+  }
+}
+
+} // namespace
+
+
+namespace detail
+{
+
+// The O(n^2) pair loop: row i against j = i+1..n-1, in fixed-size Eigen chunks (explicit SIMD
+// packets at the build's instruction set, portable) and a scalar tail.
+void accumulatePairsPortable(long n, const double *px, const double *py, const double *qx, const double *qy,
+                     detail::PairGradients g, detail::PairSums &out)
 {
   constexpr int kChunk = 8;
   using Chunk = Eigen::Array<double, kChunk, 1>;
@@ -136,11 +142,11 @@ void accumulatePairs(Eigen::Index n, const double *px, const double *py, const d
     g.lx[i] -= rows[4].sum() + rowTail[4];
     g.ly[i] -= rows[5].sum() + rowTail[5];
   }
-  out = PairSums{sums[0].sum() + tail[0], sums[1].sum() + tail[1], sums[2].sum() + tail[2],
+  out = detail::PairSums{sums[0].sum() + tail[0], sums[1].sum() + tail[1], sums[2].sum() + tail[2],
                  sums[3].sum() + tail[3], sums[4].sum() + tail[4], sums[5].sum() + tail[5]};
 }
 
-} // namespace
+} // namespace detail
 
 
 // pair sums over the de-rotated current and the desired points, and their gradients
@@ -166,7 +172,7 @@ void LineDistortionMoments::compute(const AlignedCorrespondences &aligned)
     g->head(n).setZero();
   }
 
-  PairSums sums;
+  detail::PairSums sums;
   accumulatePairs(n, m_px.data(), m_py.data(), m_qx.data(), m_qy.data(),
                   {m_gAx.data(), m_gAy.data(), m_gBx.data(), m_gBy.data(), m_gLx.data(), m_gLy.data()}, sums);
   const double sumL = sums.length, sumAlpha = sums.alpha, sumBeta = sums.beta;

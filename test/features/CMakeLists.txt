@@ -2,6 +2,7 @@ set(SIFTVS_FEATURE_TESTS
   test_keypoint_kinematics
   test_weighted_centroid
   test_line_distortion
+  test_line_distortion_pairs
   test_mean_scale
   test_mean_orientation
   test_moment_servo
