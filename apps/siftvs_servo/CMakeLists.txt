@@ -16,3 +16,6 @@ target_link_libraries(siftvs_servo PRIVATE siftvs_servo_core CLI11::CLI11)
 target_compile_definitions(siftvs_servo PRIVATE SIFTVS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_run.py")
 siftvs_set_warnings(siftvs_servo)
 install(TARGETS siftvs_servo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${PROJECT_SOURCE_DIR}/scripts/siftvs_plotting.py
+              ${PROJECT_SOURCE_DIR}/scripts/paper_figures.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/siftvs/scripts)

@@ -1,6 +1,7 @@
 // siftvs_servo: one headless closed-loop run on the Katana (4DOF) or the free camera (4/6DOF),
 // from real SIFT matches on rendered images, with the paper's features or a ViSP baseline.
 // Exit status: 0 converged, 1 did not converge or stopped on a failure, 2 bad arguments.
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -14,6 +15,25 @@
 #define SIFTVS_PLOT_SCRIPT ""
 #endif
 
+namespace
+{
+
+// the plot script: the source tree's when built in-tree, else the installed one beside the binary
+std::string defaultPlotScript(const char *argv0)
+{
+  const std::filesystem::path built = SIFTVS_PLOT_SCRIPT;
+  if (!built.empty() && std::filesystem::exists(built)) {
+    return built.string();
+  }
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe", ec);
+  const std::filesystem::path installed =
+      (ec ? std::filesystem::path(argv0) : exe).parent_path() / ".." / "share" / "siftvs" / "scripts" / "plot_run.py";
+  return std::filesystem::exists(installed) ? installed.lexically_normal().string() : std::string();
+}
+
+} // namespace
+
 int main(int argc, char **argv)
 {
   using namespace siftvs::servo;
@@ -21,7 +41,7 @@ int main(int argc, char **argv)
   RunConfig config;
   std::string scheme = "decoupled", controllerName = "full", initial, reference = "0 0 0 0 0 0";
   bool noPlots = false;
-  config.plotScript = SIFTVS_PLOT_SCRIPT;
+  config.plotScript = defaultPlotScript(argv[0]);
 
   app.add_option("--scene", config.scene, "katana | free | FILE.xml")->required();
   app.add_option("--dof", config.controller.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));

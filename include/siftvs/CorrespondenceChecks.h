@@ -6,7 +6,6 @@
 #define SIFTVS_CORRESPONDENCECHECKS_H
 
 #include <cstddef>
-#include <string>
 
 #include <siftvs/AlignedCorrespondences.h>
 #include <siftvs/PlaneDepth.h>
@@ -20,13 +19,13 @@ namespace siftvs
   \param who name of the caller, put at the start of the message.
   \throw siftvs::Exception TooFewCorrespondences or InvalidValue.
 */
-void checkCorrespondences(const Correspondences &c, std::size_t minCount, const std::string &who);
+void checkCorrespondences(const Correspondences &c, std::size_t minCount, const char *who);
 
 /*!
   \brief Throws unless the plane gives a finite, positive depth at every current point.
   \throw siftvs::Exception InvalidValue.
 */
-void checkDepth(const Correspondences &c, const PlaneDepth &depth, const std::string &who);
+void checkDepth(const Correspondences &c, const PlaneDepth &depth, const char *who);
 
 /*!
   \brief Throws when the current points are coincident or collinear.
@@ -35,7 +34,7 @@ void checkDepth(const Correspondences &c, const PlaneDepth &depth, const std::st
   \f$ (10^{-6})^2 \f$ and a ratio smallest/largest above \p minEigenRatio.
   \throw siftvs::Exception DegeneratePointSet.
 */
-void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, const std::string &who);
+void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, const char *who);
 
 } // namespace siftvs
 

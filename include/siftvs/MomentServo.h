@@ -124,8 +124,8 @@ public:
   //! Fewest correspondences a scheme accepts (4 in 4DOF, 5 in 6DOF).
   static std::size_t minimumCorrespondences(Scheme scheme);
 
-  //! The centroid feature of the last call (weights for logging).
-  const FeatureWeightedCentroid &centroid() const { return m_centroid; }
+  //! The centroid feature of the last successful call (weights for logging).
+  const FeatureWeightedCentroid &centroid() const { return m_sets[m_committed].centroid; }
   //! Scheme in use.
   Scheme scheme() const { return m_scheme; }
   //! Controller in use.
@@ -146,11 +146,18 @@ private:
   double m_maxAngular = kDefaultMaxAngularSpeed;
   double m_minWeightSum = FeatureWeightedCentroid::kDefaultMinWeightSum;
 
-  AlignedCorrespondences m_aligned;
-  FeatureWeightedCentroid m_centroid, m_centroidStar;
-  FeatureMeanScale m_scale, m_scaleStar;
-  FeatureLineDistortion m_distortion, m_distortionStar;
-  FeatureMeanOrientation m_orientation, m_orientationStar;
+  //! Everything one call builds. Two sets: a call builds into the other one and commits by
+  //! switching, so a call that throws leaves the last good set (and allocates nothing once warm).
+  struct FeatureSet
+  {
+    AlignedCorrespondences aligned;
+    FeatureWeightedCentroid centroid, centroidStar;
+    FeatureMeanScale scale, scaleStar;
+    FeatureLineDistortion distortion, distortionStar;
+    FeatureMeanOrientation orientation, orientationStar;
+  };
+  std::array<FeatureSet, 2> m_sets;
+  std::size_t m_committed = 0;
 
   Eigen::Matrix<double, 6, 1> m_error = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 6> m_L = Eigen::Matrix<double, 6, 6>::Zero();

@@ -7,6 +7,7 @@
 #define SIFTVS_SIFTFEATURE_H
 
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include <visp3/core/vpColVector.h>
@@ -31,9 +32,15 @@ namespace siftvs
     and dynamic weights included (for the decoupled centroid s itself is constant, so L of s alone
     would be zero: the role reversal of the paper);
   - on the desired feature, interaction() returns the matrix at the desired pose (current := desired
-    keypoints, depth setDesiredDepth()), so vpServo's DESIRED and MEAN modes are meaningful;
+    keypoints, depth setDesiredDepth()), for vpServo's DESIRED and MEAN modes. Prefer CURRENT: at
+    the desired pose the de-rotation angle is 0, so that matrix lacks the rotation R(-Delta) of the
+    translation block (NOTES §3); on the paper's 4DOF start DESIRED gave 2.6 mm of y excursion
+    against 0.5 mm with CURRENT;
   - error(s_star, select) is \f$ s - s^* \f$ row by row, angles wrapped.
-  Features must be added to vpServo as a pair, `task.addFeature(s, s_star)`.
+  Features must be added to vpServo as a pair, `task.addFeature(s, s_star)`: error() throws
+  InvalidArgument when s_star is not the desired feature of the same buildFrom() (for instance
+  the zero s* that `addFeature(s)` creates, meaningless here: the decoupled centroid is 0 by
+  construction).
 */
 class SiftFeature : public vpBasicFeature
 {
@@ -67,12 +74,13 @@ protected:
   //! Stores row \p i of the current side's error interaction matrix.
   void setErrorRow(unsigned int i, const Row6 &row) { m_errorRows[i] = row; }
   //! Throws NotInitialized unless built.
-  void checkBuilt(const std::string &who) const;
+  void checkBuilt(const char *who) const;
   //! Bit i set when row i is an angle (its error is wrapped into (-pi, pi]).
   virtual unsigned int angularRows() const { return 0u; }
 
 private:
   std::array<Row6, 2> m_errorRows{Row6::Zero(), Row6::Zero()};
+  std::uint64_t m_pairId = 0; // shared by the two sides of one buildFrom()
   Correspondences m_desiredSide;
   AlignedCorrespondences m_desiredView;
   PlaneDepth m_desiredDepth;

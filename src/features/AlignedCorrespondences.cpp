@@ -10,7 +10,7 @@ namespace siftvs
 // orientation error, de-rotation and per-point interaction matrices
 void AlignedCorrespondences::build(const Correspondences &correspondences, const PlaneDepth &depth)
 {
-  const std::string who = "AlignedCorrespondences";
+  const char *who = "AlignedCorrespondences";
   checkCorrespondences(correspondences, 1, who);
   checkDepth(correspondences, depth, who);
   const std::size_t n = correspondences.size();

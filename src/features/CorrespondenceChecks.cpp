@@ -1,6 +1,7 @@
 #include <siftvs/CorrespondenceChecks.h>
 
 #include <cmath>
+#include <string>
 
 #include <siftvs/Exception.h>
 
@@ -19,36 +20,36 @@ bool isFinite(const SiftPoint &p)
 
 
 // count, finiteness and positive scales
-void checkCorrespondences(const Correspondences &c, std::size_t minCount, const std::string &who)
+void checkCorrespondences(const Correspondences &c, std::size_t minCount, const char *who)
 {
   if (c.size() < minCount) {
-    throw Exception(Exception::Code::TooFewCorrespondences, who + ": " + std::to_string(c.size()) +
+    throw Exception(Exception::Code::TooFewCorrespondences, std::string(who) + ": " + std::to_string(c.size()) +
                                                                 " correspondences, at least " +
                                                                 std::to_string(minCount) + " needed");
   }
   for (std::size_t i = 0; i < c.size(); ++i) {
     if (!isFinite(c[i].current) || !isFinite(c[i].desired)) {
       throw Exception(Exception::Code::InvalidValue,
-                      who + ": correspondence " + std::to_string(i) + " has a NaN or infinite field");
+                      std::string(who) + ": correspondence " + std::to_string(i) + " has a NaN or infinite field");
     }
     if (c[i].current.scale <= 0.0 || c[i].desired.scale <= 0.0) {
       throw Exception(Exception::Code::InvalidValue,
-                      who + ": correspondence " + std::to_string(i) + " has a non-positive scale");
+                      std::string(who) + ": correspondence " + std::to_string(i) + " has a non-positive scale");
     }
   }
 }
 
 
 // positive finite depth at every current point
-void checkDepth(const Correspondences &c, const PlaneDepth &depth, const std::string &who)
+void checkDepth(const Correspondences &c, const PlaneDepth &depth, const char *who)
 {
   if (!std::isfinite(depth.A) || !std::isfinite(depth.B) || !std::isfinite(depth.C)) {
-    throw Exception(Exception::Code::InvalidValue, who + ": depth plane has a NaN or infinite coefficient");
+    throw Exception(Exception::Code::InvalidValue, std::string(who) + ": depth plane has a NaN or infinite coefficient");
   }
   for (std::size_t i = 0; i < c.size(); ++i) {
     const double rho = depth.inverseDepth(c[i].current.x, c[i].current.y);
     if (!(rho > 0.0)) {
-      throw Exception(Exception::Code::InvalidValue, who + ": depth plane gives a non-positive depth at correspondence " +
+      throw Exception(Exception::Code::InvalidValue, std::string(who) + ": depth plane gives a non-positive depth at correspondence " +
                                                          std::to_string(i));
     }
   }
@@ -56,7 +57,7 @@ void checkDepth(const Correspondences &c, const PlaneDepth &depth, const std::st
 
 
 // coincident or collinear current points via the eigenvalues of their covariance
-void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, const std::string &who)
+void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, const char *who)
 {
   const double n = static_cast<double>(aligned.size());
   double mx = 0.0, my = 0.0;
@@ -83,11 +84,11 @@ void checkSpread(const AlignedCorrespondences &aligned, double minEigenRatio, co
   const double smallest = mean - dev;
   constexpr double kMinSpread = 1e-6; // normalized units: well below a pixel at any focal length
   if (!(largest > kMinSpread * kMinSpread)) {
-    throw Exception(Exception::Code::DegeneratePointSet, who + ": the current points are coincident");
+    throw Exception(Exception::Code::DegeneratePointSet, std::string(who) + ": the current points are coincident");
   }
   if (smallest < minEigenRatio * largest) {
     throw Exception(Exception::Code::DegeneratePointSet,
-                    who + ": the current points are (nearly) collinear; eigenvalue ratio " +
+                    std::string(who) + ": the current points are (nearly) collinear; eigenvalue ratio " +
                         std::to_string(smallest / largest) + " < " + std::to_string(minEigenRatio));
   }
 }

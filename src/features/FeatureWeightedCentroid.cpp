@@ -49,6 +49,7 @@ void FeatureWeightedCentroid::buildFrom(const AlignedCorrespondences &aligned, F
   setErrorRow(1, m_axisY.errorInteraction());
   desired.m_weighting = m_weighting;
   desired.m_normalization = m_normalization;
+  desired.m_minWeightSum = m_minWeightSum; // its own interaction() at the desired pose uses it
   desired.s[0] = m_axisX.desiredValue();
   desired.s[1] = m_axisY.desiredValue();
   pairWith(aligned, desired);

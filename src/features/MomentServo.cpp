@@ -42,9 +42,9 @@ constexpr std::array<int, 4> kAxes4Dof = {0, 1, 2, 5};
 
 // a servo with default gain, depth and limits
 MomentServo::MomentServo(Scheme scheme, Controller controller)
-  : m_scheme(scheme), m_controller(controller), m_dimension(isSixDof(scheme) ? 6u : 4u),
-    m_centroid(weightingOf(scheme)), m_centroidStar(weightingOf(scheme))
+  : m_scheme(scheme), m_controller(controller), m_dimension(isSixDof(scheme) ? 6u : 4u)
 {
+  setWeightNormalization(WeightNormalization::UnitSum);
 }
 
 
@@ -82,17 +82,22 @@ void MomentServo::setVelocityLimits(double maxLinear, double maxAngular)
 // f_z averaging mode for both sides
 void MomentServo::setScaleMode(ScaleMode mode)
 {
-  m_scale = FeatureMeanScale(mode);
-  m_scaleStar = FeatureMeanScale(mode);
+  for (FeatureSet &set : m_sets) {
+    set.scale = FeatureMeanScale(mode);
+    set.scaleStar = FeatureMeanScale(mode);
+  }
 }
 
 
 // weight normalization of the centroid
 void MomentServo::setWeightNormalization(WeightNormalization normalization)
 {
-  m_centroid = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
-  m_centroidStar = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
-  m_centroid.setMinWeightSum(m_minWeightSum);
+  for (FeatureSet &set : m_sets) {
+    set.centroid = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
+    set.centroidStar = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
+    set.centroid.setMinWeightSum(m_minWeightSum);
+    set.centroidStar.setMinWeightSum(m_minWeightSum);
+  }
 }
 
 
@@ -103,11 +108,14 @@ void MomentServo::setMinWeightSum(double minWeightSum)
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setMinWeightSum: must lie in (0, 1]");
   }
   m_minWeightSum = minWeightSum;
-  m_centroid.setMinWeightSum(minWeightSum);
+  for (FeatureSet &set : m_sets) {
+    set.centroid.setMinWeightSum(minWeightSum);
+    set.centroidStar.setMinWeightSum(minWeightSum);
+  }
 }
 
 
-// 4 in 4DOF (one more than the 3 the 4DOF weights need), 5 in 6DOF
+// 4 in 4DOF (two more than the 2 the 4DOF weights need), 5 in 6DOF (line distortion needs 3)
 std::size_t MomentServo::minimumCorrespondences(Scheme scheme) { return isSixDof(scheme) ? 5 : 4; }
 
 
@@ -135,39 +143,40 @@ PlaneDepth MomentServo::depthFor(const Correspondences &correspondences) const
 // features, stacked error and interaction, then the twist
 vpColVector MomentServo::computeControlLaw(const Correspondences &correspondences)
 {
-  const std::string who = "MomentServo";
+  const char *who = "MomentServo";
   const auto start = std::chrono::steady_clock::now();
   checkCorrespondences(correspondences, minimumCorrespondences(m_scheme), who);
   const PlaneDepth depth = depthFor(correspondences);
-  m_aligned.build(correspondences, depth);
-  checkSpread(m_aligned, FeatureLineDistortion::kDefaultMinEigenRatio, who);
+  FeatureSet &f = m_sets[1 - m_committed]; // committed below only if nothing throws
+  f.aligned.build(correspondences, depth);
+  checkSpread(f.aligned, FeatureLineDistortion::kDefaultMinEigenRatio, who);
 
-  m_centroid.buildFrom(m_aligned, m_centroidStar);
-  m_scale.buildFrom(m_aligned, m_scaleStar);
-  m_orientation.buildFrom(m_aligned, m_orientationStar);
+  f.centroid.buildFrom(f.aligned, f.centroidStar);
+  f.scale.buildFrom(f.aligned, f.scaleStar);
+  f.orientation.buildFrom(f.aligned, f.orientationStar);
   const bool six = isSixDof(m_scheme);
   if (six) {
-    m_distortion.buildFrom(m_aligned, m_distortionStar);
+    f.distortion.buildFrom(f.aligned, f.distortionStar);
   }
 
   // rows (f_x, f_y, f_z, [f_alpha, f_beta,] f_gamma)
   const unsigned int d = m_dimension;
   Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
-  e[0] = m_centroid.get_x() - m_centroidStar.get_x();
-  e[1] = m_centroid.get_y() - m_centroidStar.get_y();
-  e[2] = m_scale.get_z() - m_scaleStar.get_z();
-  L.row(0) = m_centroid.errorInteractionRow(0);
-  L.row(1) = m_centroid.errorInteractionRow(1);
-  L.row(2) = m_scale.errorInteractionRow(0);
+  e[0] = f.centroid.get_x() - f.centroidStar.get_x();
+  e[1] = f.centroid.get_y() - f.centroidStar.get_y();
+  e[2] = f.scale.get_z() - f.scaleStar.get_z();
+  L.row(0) = f.centroid.errorInteractionRow(0);
+  L.row(1) = f.centroid.errorInteractionRow(1);
+  L.row(2) = f.scale.errorInteractionRow(0);
   if (six) {
-    e[3] = m_distortion.get_alpha() - m_distortionStar.get_alpha();
-    e[4] = m_distortion.get_beta() - m_distortionStar.get_beta();
-    L.row(3) = m_distortion.errorInteractionRow(0);
-    L.row(4) = m_distortion.errorInteractionRow(1);
+    e[3] = f.distortion.get_alpha() - f.distortionStar.get_alpha();
+    e[4] = f.distortion.get_beta() - f.distortionStar.get_beta();
+    L.row(3) = f.distortion.errorInteractionRow(0);
+    L.row(4) = f.distortion.errorInteractionRow(1);
   }
-  e[d - 1] = wrapAngle(m_orientation.get_gamma() - m_orientationStar.get_gamma());
-  L.row(d - 1) = m_orientation.errorInteractionRow(0);
+  e[d - 1] = wrapAngle(f.orientation.get_gamma() - f.orientationStar.get_gamma());
+  L.row(d - 1) = f.orientation.errorInteractionRow(0);
 
   const auto featuresDone = std::chrono::steady_clock::now();
 
@@ -179,7 +188,7 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     }
   }
   if (!Lc.allFinite() || !e.allFinite()) {
-    throw Exception(Exception::Code::InvalidValue, who + ": non-finite error or interaction matrix");
+    throw Exception(Exception::Code::InvalidValue, std::string(who) + ": non-finite error or interaction matrix");
   }
 
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> vc(d);
@@ -188,7 +197,7 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     const auto &sv = svd.singularValues();
     if (!(sv[d - 1] > kMinConditionRatio * sv[0])) {
       throw Exception(Exception::Code::DegeneratePointSet,
-                      who + ": the interaction matrix is singular (ratio of singular values " +
+                      std::string(who) + ": the interaction matrix is singular (ratio of singular values " +
                           std::to_string(sv[d - 1] / sv[0]) + ")");
     }
     vc = -m_lambda * svd.solve(e.head(d));
@@ -199,13 +208,13 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     // reference frame and commands the translation in the current camera frame (NOTES §3).
     const Eigen::Matrix2d B = Lc.topLeftCorner<2, 2>();
     if (!(std::abs(B.determinant()) > 1e-12)) {
-      throw Exception(Exception::Code::DegeneratePointSet, who + ": one-to-one controller: singular (v_x, v_y) block");
+      throw Exception(Exception::Code::DegeneratePointSet, std::string(who) + ": one-to-one controller: singular (v_x, v_y) block");
     }
     vc.head<2>() = -m_lambda * B.inverse() * e.head<2>();
     for (unsigned int k = 2; k < d; ++k) {
       if (!(std::abs(Lc(k, k)) > 1e-12)) {
         throw Exception(Exception::Code::DegeneratePointSet,
-                        who + ": one-to-one controller: diagonal element " + std::to_string(k) + " of L is zero");
+                        std::string(who) + ": one-to-one controller: diagonal element " + std::to_string(k) + " of L is zero");
       }
       vc[k] = -m_lambda * e[k] / Lc(k, k);
     }
@@ -224,6 +233,7 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     v[k] = twist[k];
   }
 
+  m_committed = 1 - m_committed;
   m_error = e;
   m_L = L;
   m_velocity = v;

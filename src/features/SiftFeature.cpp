@@ -1,5 +1,7 @@
 #include <siftvs/SiftFeature.h>
 
+#include <atomic>
+
 #include <siftvs/Exception.h>
 
 namespace siftvs
@@ -14,9 +16,16 @@ void SiftFeature::setDesiredDepth(const PlaneDepth &depth)
 }
 
 
-// s - s* over the selected rows, angles wrapped
+// s - s* over the selected rows, angles wrapped; s* must be this feature's pair
 vpColVector SiftFeature::error(const vpBasicFeature &s_star, unsigned int select)
 {
+  const auto *star = dynamic_cast<const SiftFeature *>(&s_star);
+  if (star == nullptr || !m_isBuilt || m_isDesired || !star->m_isDesired || star->m_pairId != m_pairId ||
+      star->dim_s != dim_s) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "siftvs feature error(): s* must be the desired feature filled by the same "
+                    "buildFrom(..., s_star) as s; add them to vpServo as addFeature(s, s_star)");
+  }
   const unsigned int wrapMask = angularRows();
   vpColVector e(getDimension(select));
   unsigned int k = 0;
@@ -43,6 +52,9 @@ void SiftFeature::initDimension(unsigned int dimension)
 // records the pairing and hands the desired side its keypoints
 void SiftFeature::pairWith(const AlignedCorrespondences &current, SiftFeature &desired)
 {
+  static std::atomic<std::uint64_t> pairs{0};
+  m_pairId = ++pairs;
+  desired.m_pairId = m_pairId;
   m_isDesired = false;
   m_isBuilt = true;
   desired.m_isDesired = true;
@@ -89,10 +101,10 @@ vpMatrix SiftFeature::selectRows(const Row6 *rows, unsigned int select) const
 
 
 // guard for methods that need a built feature
-void SiftFeature::checkBuilt(const std::string &who) const
+void SiftFeature::checkBuilt(const char *who) const
 {
   if (!m_isBuilt) {
-    throw Exception(Exception::Code::NotInitialized, who + ": call buildFrom() first");
+    throw Exception(Exception::Code::NotInitialized, std::string(who) + ": call buildFrom() first");
   }
 }
 

@@ -56,13 +56,13 @@ void WeightedCentroidAxis::compute(const AlignedCorrespondences &aligned, Centro
   const std::size_t n = aligned.size();
   const int m = constraintCount(weighting);
   const int axis = axisName == CentroidAxis::X ? 0 : 1;
-  const std::string who = std::string("WeightedCentroid ") + (axis == 0 ? "f_x" : "f_y");
+  const char *who = axis == 0 ? "WeightedCentroid f_x" : "WeightedCentroid f_y";
   if (n < static_cast<std::size_t>(m + 1)) {
     throw Exception(Exception::Code::TooFewCorrespondences,
-                    who + ": " + std::to_string(n) + " correspondences, at least " + std::to_string(m + 1) + " needed");
+                    std::string(who) + ": " + std::to_string(n) + " correspondences, at least " + std::to_string(m + 1) + " needed");
   }
   if (!(minWeightSum > 0.0 && minWeightSum <= 1.0)) {
-    throw Exception(Exception::Code::InvalidArgument, who + ": minWeightSum must lie in (0, 1]");
+    throw Exception(Exception::Code::InvalidArgument, std::string(who) + ": minWeightSum must lie in (0, 1]");
   }
   const double k = 1.0 / static_cast<double>(n);
 
@@ -77,7 +77,7 @@ void WeightedCentroidAxis::compute(const AlignedCorrespondences &aligned, Centro
   Eigen::Matrix2d Ginv = Eigen::Matrix2d::Zero();
   if (m == 1) {
     if (!(G(0, 0) > 0.0)) {
-      throw Exception(Exception::Code::DegeneratePointSet, who + ": all points lie on the principal axis");
+      throw Exception(Exception::Code::DegeneratePointSet, std::string(who) + ": all points lie on the principal axis");
     }
     Ginv(0, 0) = 1.0 / G(0, 0);
   }
@@ -85,7 +85,7 @@ void WeightedCentroidAxis::compute(const AlignedCorrespondences &aligned, Centro
     const double det = G.determinant();
     if (!(std::abs(det) > 1e-12 * G(0, 0) * G(1, 1))) {
       throw Exception(Exception::Code::DegeneratePointSet,
-                      who + ": the 6DOF weight constraints are dependent (points on a line parallel to an image axis?)");
+                      std::string(who) + ": the 6DOF weight constraints are dependent (points on a line parallel to an image axis?)");
     }
     Ginv = G.inverse();
   }
@@ -104,7 +104,7 @@ void WeightedCentroidAxis::compute(const AlignedCorrespondences &aligned, Centro
   }
   if (m > 0 && !(S >= minWeightSum)) {
     throw Exception(Exception::Code::DegeneratePointSet,
-                    who + ": raw weight sum " + std::to_string(S) + " < " + std::to_string(minWeightSum) +
+                    std::string(who) + ": raw weight sum " + std::to_string(S) + " < " + std::to_string(minWeightSum) +
                         " (points too concentrated far from the principal point; weights ill-conditioned)");
   }
   double scale = 1.0;

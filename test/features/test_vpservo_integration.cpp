@@ -208,22 +208,58 @@ TEST(VpServoIntegration, DesiredModeUsesTheInteractionAtTheDesiredPose)
   }
 }
 
-TEST(VpServoIntegration, DuplicateAndAutomaticDesiredFeature)
+TEST(VpServoIntegration, DuplicateAndUnpairedDesiredFeatures)
 {
   const ServoScene setup;
-  FeatureMeanScale s, sStar;
-  s.buildFrom(setup.scene.correspondences(setup.cMo, setup.cdMo), PlaneDepth::constant(0.3), sStar);
+  const Correspondences c = setup.scene.correspondences(setup.cMo, setup.cdMo);
+  FeatureWeightedCentroid s, sStar, other, otherStar;
+  s.buildFrom(c, PlaneDepth::constant(0.3), sStar);
+  other.buildFrom(c, PlaneDepth::constant(0.3), otherStar);
   const std::unique_ptr<vpBasicFeature> copy(s.duplicate());
-  EXPECT_EQ(copy->getDimension(), 1u);
-  EXPECT_NE(dynamic_cast<FeatureMeanScale *>(copy.get()), nullptr);
-  vpServo task; // s* = 0 created by vpServo and deleted by it
+  EXPECT_EQ(copy->getDimension(), 2u);
+  EXPECT_NE(dynamic_cast<FeatureWeightedCentroid *>(copy.get()), nullptr);
+  EXPECT_NO_THROW(s.error(sStar));
+  EXPECT_THROW(s.error(otherStar), Exception); // another pair's s*: its weights differ
+  EXPECT_THROW(s.error(*copy), Exception);     // an unbuilt duplicate
+  FeatureMeanScale z;
+  EXPECT_THROW(s.error(z), Exception);         // another type
+  // vpServo's automatic s* = 0 (addFeature(s)) is rejected with a message, not silently 0
+  vpServo task;
   task.setServo(vpServo::EYEINHAND_CAMERA);
   task.setInteractionMatrixType(vpServo::CURRENT);
   task.addFeature(s);
-  task.computeControlLaw();
-  EXPECT_NEAR(task.getError()[0], s.get_z(), kExactTolerance);
+  try {
+    task.computeControlLaw();
+    FAIL() << "expected an exception";
+  }
+  catch (const Exception &e) {
+    EXPECT_NE(std::string(e.what()).find("addFeature(s, s_star)"), std::string::npos) << e.what();
+  }
   FeatureWeightedCentroid unbuilt;
   EXPECT_THROW(unbuilt.interaction(), Exception);
+}
+
+TEST(VpServoIntegration, MeanAndDesiredModesHonourTheWeightGuardOfThePair)
+{
+  // a skewed set whose raw weight sum is below the default 0.05 but above 1e-3
+  SceneOptions options;
+  options.count = 60;
+  options.centreX = 0.12;
+  options.halfWidth = 0.04;
+  const SyntheticScene scene(options);
+  const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
+  const Correspondences c = scene.correspondences(displacedPose(cdMo, 0.01, 0, 0.02, 0, 0, 0.2), cdMo);
+  for (vpServo::vpServoIteractionMatrixType type : {vpServo::MEAN, vpServo::DESIRED}) {
+    FeatureWeightedCentroid s(Weighting::Decoupled4Dof), sStar(Weighting::Decoupled4Dof);
+    s.setMinWeightSum(1e-3);
+    ASSERT_NO_THROW(s.buildFrom(c, PlaneDepth::constant(0.3), sStar));
+    ASSERT_LT(s.rawWeightSums().first, FeatureWeightedCentroid::kDefaultMinWeightSum);
+    vpServo task;
+    task.setServo(vpServo::EYEINHAND_CAMERA);
+    task.setInteractionMatrixType(type);
+    task.addFeature(s, sStar);
+    EXPECT_NO_THROW(task.computeControlLaw()) << "type " << type;
+  }
 }
 
 } // namespace

@@ -115,7 +115,7 @@ TEST(WeightedCentroid, WeightsMeetTheirConstraints)
   }
 }
 
-TEST(WeightedCentroid, UnitSumWeightsAreTheMinimumNormDeviationFromUniform)
+TEST(WeightedCentroid, RawWeightsAreTheMinimumNormDeviationFromUniform)
 {
   // any other weights meeting the same constraints are farther from 1/n (Lagrange optimality)
   const SyntheticScene scene = skewedScene(30);

@@ -1,6 +1,9 @@
+# Under the Debug preset's AddressSanitizer, ignore Mesa's own per-context leaks (test/sim/lsan.supp).
+set(_servo_env "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sim/lsan.supp")
 siftvs_add_gtest(test_twist_controllers SOURCES test_twist_controllers.cpp LIBS siftvs_servo_core siftvs::synthetic)
 siftvs_add_gtest(test_run_log SOURCES test_run_log.cpp LIBS siftvs_servo_core)
-siftvs_add_gtest(test_servo_run SOURCES test_servo_run.cpp LIBS siftvs_servo_core PROPERTIES LABELS closed_loop)
+siftvs_add_gtest(test_servo_run SOURCES test_servo_run.cpp LIBS siftvs_servo_core
+  PROPERTIES LABELS closed_loop ENVIRONMENT "${_servo_env}")
 
 # the command line: wrong arguments exit 2 with usage, a blank target exits 1 with a message
 set(servo $<TARGET_FILE:siftvs_servo>)
@@ -9,6 +12,7 @@ function(servo_cli_test name code regex)
   add_test(NAME servo_cli.${name}
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${ARGN}" -DEXPECTED_CODE=${code} "-DREGEX=${regex}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  set_tests_properties(servo_cli.${name} PROPERTIES ENVIRONMENT "${_servo_env}")
 endfunction()
 servo_cli_test(no_arguments 2 "required" ${servo})
 servo_cli_test(bad_dof 2 "dof" ${servo} --scene free --dof 5 --scheme decoupled --initial "0 0 0 0 0 0" --out ${out})
