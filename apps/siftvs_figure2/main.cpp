@@ -82,6 +82,9 @@ int main(int argc, char **argv)
       const vpHomogeneousMatrix wMc =
           wMcScene * sim::displacementToPose(sim::Displacement{-offsetMm, 0, 0, 0, 0, 0});
       matcher.setReference(renderGray(renderer, model, camera, wMc));
+      if (matcher.referenceKeypoints().empty()) {
+        throw Exception(Exception::Code::TooFewCorrespondences, "no keypoints in the reference view");
+      }
       double sum = 0.0;
       for (const cv::KeyPoint &k : matcher.referenceKeypoints()) {
         sum += k.pt.x - cam.get_u0();
@@ -100,6 +103,9 @@ int main(int argc, char **argv)
     const vpHomogeneousMatrix wMcRef = referenceAt(b).first; // also leaves the matcher's reference there
     std::cout << "siftvs_figure2: reference camera " << b << " mm left of the scene's; keypoint centroid "
               << fb + shiftPx << " px right of the principal point" << std::endl;
+    if (std::abs(fb) > 5.0) {
+      std::cerr << "siftvs_figure2: warning: could not place the keypoint centroid at " << shiftPx << " px" << std::endl;
+    }
 
     std::ofstream csv(out);
     if (!csv) {
@@ -110,12 +116,18 @@ int main(int argc, char **argv)
     for (double dz : zOffsets) {
       for (double dx = -rangeMm; dx <= rangeMm + 1e-9; dx += stepMm) {
         const vpHomogeneousMatrix wMc = wMcRef * sim::displacementToPose(sim::Displacement{dx, 0, dz, 0, 0, 0});
-        const Correspondences c = matcher.match(renderGray(renderer, model, camera, wMc));
-        aligned.build(c, PlaneDepth::constant(Z));
         FeatureWeightedCentroid uniform(Weighting::Uniform), uniformStar(Weighting::Uniform);
         FeatureWeightedCentroid weighted(Weighting::Decoupled4Dof), weightedStar(Weighting::Decoupled4Dof);
-        uniform.buildFrom(aligned, uniformStar);
-        weighted.buildFrom(aligned, weightedStar);
+        try {
+          const Correspondences c = matcher.match(renderGray(renderer, model, camera, wMc));
+          aligned.build(c, PlaneDepth::constant(Z));
+          uniform.buildFrom(aligned, uniformStar);
+          weighted.buildFrom(aligned, weightedStar);
+        }
+        catch (const Exception &e) { // one view without enough matches: a gap in the curve, not the end
+          std::cerr << "siftvs_figure2: skipping dz " << dz << " mm, dx " << dx << " mm: " << e.what() << std::endl;
+          continue;
+        }
         const double px = cam.get_px();
         csv << "conventional," << dz << ',' << dx << ',' << px * uniform.get_x() << ',' << px * uniformStar.get_x()
             << '\n';
@@ -125,7 +137,7 @@ int main(int argc, char **argv)
     std::cout << "siftvs_figure2: wrote " << out << std::endl;
     return 0;
   }
-  catch (const siftvs::Exception &e) {
+  catch (const std::exception &e) {
     std::cerr << "siftvs_figure2: " << e.what() << std::endl;
     return 1;
   }

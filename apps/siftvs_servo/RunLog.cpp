@@ -85,8 +85,8 @@ void RunLog::writeSummary(bool converged, const std::string &stopReason, const n
       const IterationRecord &p = m_records[k - 1];
       path += std::hypot(r.t_mm[0] - p.t_mm[0], r.t_mm[1] - p.t_mm[1], r.t_mm[2] - p.t_mm[2]);
     }
-    matches += static_cast<double>(r.inliers);
-    if (r.times.sift > 0.0) { // rows where the whole pipeline ran
+    if (r.times.sift > 0.0) { // rows where the whole pipeline ran (not the final pose row)
+      matches += static_cast<double>(r.inliers);
       render.push_back(r.times.render);
       sift.push_back(r.times.sift);
       match.push_back(r.times.match);
@@ -100,7 +100,7 @@ void RunLog::writeSummary(bool converged, const std::string &stopReason, const n
   s["max_abs_task_error"] = {{"t_mm", maxT}, {"thetau_deg", maxR}};
   const double straight = std::hypot(first.t_mm[0], first.t_mm[1], first.t_mm[2]);
   s["path_length_ratio"] = straight > 1e-9 ? path / straight : 0.0;
-  s["mean_matches"] = m_records.empty() ? 0.0 : matches / static_cast<double>(m_records.size());
+  s["mean_matches"] = sift.empty() ? 0.0 : matches / static_cast<double>(sift.size());
   s["median_times_ms"] = {{"render", median(render)},     {"sift", median(sift)},      {"match", median(match)},
                           {"features", median(features)}, {"control", median(control)}};
   s["config"] = config;

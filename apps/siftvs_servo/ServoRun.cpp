@@ -345,7 +345,7 @@ RunOutcome runServo(const RunConfig &config)
         stop = robot->apply(v, config.period);
         r.times.control = controller->lastTimings().second + msSince(t0);
       }
-      catch (const Exception &e) {
+      catch (const std::exception &e) { // siftvs, ViSP (baselines) or OpenCV: stop, say why, keep the logs
         stop = std::string("servo stopped: ") + e.what();
         r.twist = vpColVector(6, 0.0); // the robot gets no new command: it holds still
         r.matches = matcher.lastStats().mutualMatches;
@@ -360,6 +360,14 @@ RunOutcome runServo(const RunConfig &config)
     if (stop) {
       outcome.stopReason = *stop;
       outcome.iterations = k;
+      if (r.times.control > 0.0) { // the robot moved in this iteration (then stopped at a limit): log where it is
+        IterationRecord last;
+        last.iteration = k + 1;
+        last.time = (k + 1) * config.period;
+        taskError(wMcRef, robot->wMc(), last);
+        log.add(last);
+        outcome.iterations = k + 1;
+      }
       break;
     }
   }

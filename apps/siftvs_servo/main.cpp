@@ -107,4 +107,8 @@ int main(int argc, char **argv)
     std::cerr << "siftvs_servo: " << e.what() << std::endl;
     return e.code() == siftvs::Exception::Code::InvalidArgument ? 2 : 1;
   }
+  catch (const std::exception &e) { // e.g. an output directory that cannot be created
+    std::cerr << "siftvs_servo: " << e.what() << std::endl;
+    return 1;
+  }
 }
