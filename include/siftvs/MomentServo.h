@@ -88,8 +88,12 @@ public:
   void setDesiredDepth(double Zstar);
   //! Depth model for L.
   void setDepthMode(DepthMode mode) { m_depthMode = mode; }
-  //! Plane for DepthMode::UserPlane, in the current camera frame.
-  void setDepthPlane(const PlaneDepth &plane) { m_userPlane = plane; }
+  //! Plane for DepthMode::UserPlane, in the current camera frame (required before that mode is used).
+  void setDepthPlane(const PlaneDepth &plane)
+  {
+    m_userPlane = plane;
+    m_userPlaneSet = true;
+  }
   //! Speed limits (m/s, rad/s, > 0): the whole twist is scaled down so that both hold.
   void setVelocityLimits(double maxLinear, double maxAngular);
   //! Mean scale or mean log-scale for f_z.
@@ -142,6 +146,7 @@ private:
   double m_Zstar = 0.3;
   DepthMode m_depthMode = DepthMode::ConstantDesired;
   PlaneDepth m_userPlane = PlaneDepth::constant(0.3);
+  bool m_userPlaneSet = false;
   double m_maxLinear = kDefaultMaxLinearSpeed;
   double m_maxAngular = kDefaultMaxAngularSpeed;
   double m_minWeightSum = FeatureWeightedCentroid::kDefaultMinWeightSum;

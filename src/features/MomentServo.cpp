@@ -134,6 +134,9 @@ PlaneDepth MomentServo::depthFor(const Correspondences &correspondences) const
     return PlaneDepth::constant(m_Zstar * desired / current);
   }
   case DepthMode::UserPlane:
+    if (!m_userPlaneSet) {
+      throw Exception(Exception::Code::NotInitialized, "MomentServo: DepthMode::UserPlane needs setDepthPlane()");
+    }
     return m_userPlane;
   }
   return PlaneDepth::constant(m_Zstar);

@@ -171,6 +171,29 @@ TEST(MomentServo, PaperFourDofStartConvergesWithBothSchemesAndControllers)
   }
 }
 
+TEST(MomentServo, WeightNormalizationCancelsInAnInteractionBasedController)
+{
+  // eq. 14 shrinks the centroid's gain by ~1/n, but both controllers divide by L, which carries
+  // the same factor: the loop converges as with UnitSum (a fixed-gain controller would not)
+  const SyntheticScene scene = testScene();
+  const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
+  const vpHomogeneousMatrix start = displacedPose(cdMo, 0.02, 0.0, 0.04, 0.0, 0.0, 25.0 * kDeg);
+  for (Controller controller : {Controller::FullInteraction, Controller::OneToOne}) {
+    int iterations[3] = {0, 0, 0};
+    int k = 0;
+    for (WeightNormalization n :
+         {WeightNormalization::UnitSum, WeightNormalization::PrintedEq14, WeightNormalization::None}) {
+      MomentServo servo = makeServo(Scheme::Decoupled4Dof, controller);
+      servo.setWeightNormalization(n);
+      const SyntheticLoopResult r = runSyntheticServo(scene, servo, cdMo, start, loopOptions());
+      EXPECT_TRUE(r.converged) << r.stopReason;
+      iterations[k++] = r.iterations;
+    }
+    EXPECT_LE(std::abs(iterations[1] - iterations[0]), 2);
+    EXPECT_LE(std::abs(iterations[2] - iterations[0]), 2);
+  }
+}
+
 TEST(MomentServo, SixDofStartsConvergeUnderBothControllers)
 {
   const SyntheticScene scene = testScene();
