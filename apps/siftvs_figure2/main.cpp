@@ -47,6 +47,7 @@ cv::Mat renderGray(siftvs::sim::Renderer &renderer, siftvs::sim::Model &model, s
 int main(int argc, char **argv)
 {
   CLI::App app{"siftvs_figure2: centroid u-component against the lateral error (the paper's Figure 2)"};
+  app.failure_message(CLI::FailureMessage::help);
   std::string out, texture;
   int width = 640, height = 480;
   double shiftPx = 120.0, rangeMm = 40.0, stepMm = 4.0;

@@ -38,6 +38,7 @@ int main(int argc, char **argv)
 {
   using namespace siftvs::servo;
   CLI::App app{"siftvs_servo: visual servoing with weighted moments of SIFT features, in MuJoCo"};
+  app.failure_message(CLI::FailureMessage::help); // wrong arguments: the message, then the usage
   RunConfig config;
   std::string scheme = "decoupled", controllerName = "full", initial, reference = "0 0 0 0 0 0";
   bool noPlots = false;
