@@ -89,73 +89,99 @@ private:
 };
 
 
-//---------------------------------- ViSP point IBVS ----------------------------------
+//---------------------------------- ViSP baselines ----------------------------------
 
-// one vpFeaturePoint per correspondence, depth Z* for all, L of the current features
-class PointIbvsController : public TwistController
+// what the two ViSP baselines share: a vpServo task rebuilt every call (the number of matches
+// changes and vpServo cannot remove features), the limits, the error and the timings
+class VispBaseline : public TwistController
 {
 public:
-  explicit PointIbvsController(const ControllerConfig &config) : m_config(config) {}
+  explicit VispBaseline(const ControllerConfig &config) : m_config(config) {}
 
-  // a new task each call: the number of points changes and vpServo cannot remove features
-  vpColVector computeControlLaw(const Correspondences &c) override
+  vpColVector error() const override { return m_error; }
+
+  std::pair<double, double> lastTimings() const override { return m_timings; }
+
+protected:
+  // throws unless there are at least n correspondences
+  static void requireAtLeast(const Correspondences &c, std::size_t n, const char *who)
   {
-    if (c.size() < 4) {
-      throw Exception(Exception::Code::TooFewCorrespondences,
-                      "point IBVS: " + std::to_string(c.size()) + " correspondences, at least 4 needed");
+    if (c.size() < n) {
+      throw Exception(Exception::Code::TooFewCorrespondences, std::string(who) + ": " + std::to_string(c.size()) +
+                                                                  " correspondences, at least " + std::to_string(n) +
+                                                                  " needed");
     }
-    m_current.resize(c.size());
-    m_desired.resize(c.size());
-    vpServo task;
+  }
+
+  // eye-in-hand task with the gain, the L type and, in 4DOF, the camera axes (vx, vy, vz, wz)
+  void configure(vpServo &task, vpServo::vpServoIteractionMatrixType type) const
+  {
     task.setServo(vpServo::EYEINHAND_CAMERA);
-    task.setInteractionMatrixType(vpServo::CURRENT);
+    task.setInteractionMatrixType(type);
     task.setLambda(m_config.gain);
     if (m_config.dof == 4) {
       task.setCameraDoF(fourDofMask());
     }
-    const auto start = Clock::now();
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      m_current[i].buildFrom(c[i].current.x, c[i].current.y, m_config.desiredDepth);
-      m_desired[i].buildFrom(c[i].desired.x, c[i].desired.y, m_config.desiredDepth);
-      task.addFeature(m_current[i], m_desired[i]);
-    }
-    const auto built = Clock::now();
+  }
+
+  // the limited twist of a task whose features are in; records error and timings
+  vpColVector finish(vpServo &task, Clock::time_point start, Clock::time_point built)
+  {
     const vpColVector v = limited(task.computeControlLaw(), m_config);
     m_error = task.getError();
     m_timings = {milliseconds(start, built), milliseconds(built, Clock::now())};
     return v;
   }
 
-  std::pair<double, double> lastTimings() const override { return m_timings; }
-
-  vpColVector error() const override { return m_error; }
-
-  std::vector<std::string> featureNames() const override { return {}; }
+  ControllerConfig m_config;
 
 private:
-  ControllerConfig m_config;
-  std::vector<vpFeaturePoint> m_current, m_desired;
   vpColVector m_error;
   std::pair<double, double> m_timings{0.0, 0.0};
 };
 
 
-//---------------------------------- ViSP image moments ----------------------------------
+// point IBVS: one vpFeaturePoint per correspondence, depth Z* for all, L of the current features
+class PointIbvsController : public VispBaseline
+{
+public:
+  using VispBaseline::VispBaseline;
+
+  vpColVector computeControlLaw(const Correspondences &c) override
+  {
+    requireAtLeast(c, 4, "point IBVS");
+    const auto start = Clock::now();
+    m_current.resize(c.size());
+    m_desired.resize(c.size());
+    vpServo task;
+    configure(task, vpServo::CURRENT);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      m_current[i].buildFrom(c[i].current.x, c[i].current.y, m_config.desiredDepth);
+      m_desired[i].buildFrom(c[i].desired.x, c[i].desired.y, m_config.desiredDepth);
+      task.addFeature(m_current[i], m_desired[i]);
+    }
+    return finish(task, start, Clock::now());
+  }
+
+  std::vector<std::string> featureNames() const override { return {}; }
+
+private:
+  std::vector<vpFeaturePoint> m_current, m_desired;
+};
+
 
 // Tahri-Chaumette moments of the matched points as a discrete object: [xn yn an (C4 C6) alpha] (the
 // invariants of ViSP's servoMomentPoints example; with Px, Py it diverged from a 20 deg roll),
 // the desired object rebuilt from the same correspondences every call, L = (L(s) + L(s*))/2
-class MomentsBaselineController : public TwistController
+// (CURRENT fails from large starts, reference §2)
+class MomentsBaselineController : public VispBaseline
 {
 public:
-  explicit MomentsBaselineController(const ControllerConfig &config) : m_config(config) {}
+  using VispBaseline::VispBaseline;
 
   vpColVector computeControlLaw(const Correspondences &c) override
   {
-    if (c.size() < 5) {
-      throw Exception(Exception::Code::TooFewCorrespondences,
-                      "moments baseline: " + std::to_string(c.size()) + " correspondences, at least 5 needed");
-    }
+    requireAtLeast(c, 5, "moments baseline");
     const auto start = Clock::now();
     std::vector<vpPoint> current(c.size()), desired(c.size());
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -181,29 +207,16 @@ public:
     featuresStar.updateAll(0.0, 0.0, 1.0 / Zstar);
 
     vpServo task;
-    task.setServo(vpServo::EYEINHAND_CAMERA);
-    task.setInteractionMatrixType(vpServo::MEAN); // CURRENT fails from large starts (reference §2)
-    task.setLambda(m_config.gain);
+    configure(task, vpServo::MEAN);
     task.addFeature(features.getFeatureGravityNormalized(), featuresStar.getFeatureGravityNormalized());
     task.addFeature(features.getFeatureAn(), featuresStar.getFeatureAn());
     if (m_config.dof == 6) {
       task.addFeature(features.getFeatureCInvariant(), featuresStar.getFeatureCInvariant(),
                       vpFeatureMomentCInvariant::selectC4() | vpFeatureMomentCInvariant::selectC6());
     }
-    else {
-      task.setCameraDoF(fourDofMask());
-    }
     task.addFeature(features.getFeatureAlpha(), featuresStar.getFeatureAlpha());
-    const auto built = Clock::now();
-    const vpColVector v = limited(task.computeControlLaw(), m_config);
-    m_error = task.getError();
-    m_timings = {milliseconds(start, built), milliseconds(built, Clock::now())};
-    return v;
+    return finish(task, start, Clock::now());
   }
-
-  std::pair<double, double> lastTimings() const override { return m_timings; }
-
-  vpColVector error() const override { return m_error; }
 
   std::vector<std::string> featureNames() const override
   {
@@ -212,11 +225,6 @@ public:
     }
     return {"xn", "yn", "an", "C4", "C6", "alpha"};
   }
-
-private:
-  ControllerConfig m_config;
-  vpColVector m_error;
-  std::pair<double, double> m_timings{0.0, 0.0};
 };
 
 } // namespace
