@@ -22,6 +22,7 @@ option(SIFTVS_BUILD_EXAMPLES   "Build the examples in-tree"                     
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(siftvsWarnings)
+include(siftvsLibrary)
 
 # ViSP's config imports non-namespaced targets; the Debian multiarch include directory is only
 # reachable through VISP_INCLUDE_DIRS (see docs), so both are used.

@@ -18,7 +18,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
-add_library(siftvs_sim
+siftvs_add_library(sim SOURCES
   CameraModel.cpp
   ErrorHandler.cpp
   FreeCamera.cpp
@@ -30,16 +30,6 @@ add_library(siftvs_sim
   Scene.cpp
   Texture.cpp
 )
-add_library(siftvs::sim ALIAS siftvs_sim)
-set_target_properties(siftvs_sim PROPERTIES
-  EXPORT_NAME sim
-  OUTPUT_NAME siftvs_sim
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
-  POSITION_INDEPENDENT_CODE ON)
-target_include_directories(siftvs_sim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(siftvs_sim SYSTEM PUBLIC ${VISP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 # OSMesa is the only GL platform linked: MuJoCo's GLAD loader binds to the first of EGL, OSMesa,
 # GLX it finds in the process, so libGL/libEGL must not be linked.
@@ -49,11 +39,6 @@ target_link_libraries(siftvs_sim
 # Models are found in the source tree while building and in share/siftvs/models once installed.
 set_source_files_properties(ModelPaths.cpp PROPERTIES COMPILE_DEFINITIONS
   "SIFTVS_SOURCE_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/models\";SIFTVS_INSTALL_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/siftvs/models\"")
-siftvs_set_warnings(siftvs_sim)
 
-install(TARGETS siftvs_sim EXPORT siftvsTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/
   DESTINATION ${CMAKE_INSTALL_DATADIR}/siftvs/models)

@@ -1,0 +1,23 @@
+# siftvs_add_library(<component> SOURCES ...): the library target siftvs_<component> with the alias
+# siftvs::<component> (its exported name), versioned, position independent, the public include/
+# directory, the project's warnings, and installed into the exported siftvsTargets.
+function(siftvs_add_library component)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  set(target siftvs_${component})
+  add_library(${target} ${ARG_SOURCES})
+  add_library(siftvs::${component} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES
+    EXPORT_NAME ${component}
+    OUTPUT_NAME ${target}
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  siftvs_set_warnings(${target})
+  install(TARGETS ${target} EXPORT siftvsTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
