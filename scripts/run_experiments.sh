@@ -59,6 +59,18 @@ for scheme in points moments; do
   run "free6_${scheme}" --scene free --dof 6 --scheme "$scheme" --initial "$start6"
 done
 
+# the paper's coupled artefacts (x task error lagging its image error, a y disturbance) need the
+# depth to converge slower than x: the same 4DOF pair with K_z = 1/3, the reference off-centre in x and y
+for scheme in coupled decoupled; do
+  echo "== slow depth: $scheme"
+  code=0
+  "$servo" --width 640 --height 480 --max-iterations 150 --reference "-100 -40 0 0 0 0" --scene katana --dof 4 \
+    --scheme "$scheme" --controller one-to-one --initial "$start4" --feature-gains "1 1 0.333 1" "${extra[@]}" \
+    --out "$out/slow_z/katana4_${scheme}_one-to-one" || code=$?
+  ((code <= 1)) || exit "$code"
+done
+/usr/bin/python3 scripts/paper_figures.py --results "$out/slow_z" --out "$out/figures/slow_z"
+
 echo "== figure 2"
 "$figure2" --out "$out/figure2.csv"
 /usr/bin/python3 scripts/paper_figures.py --results "$out" --out "$out/figures"

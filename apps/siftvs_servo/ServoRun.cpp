@@ -231,6 +231,7 @@ nlohmann::json configJson(const RunConfig &c, double Zstar)
           {"initial", std::to_string(d.dx_mm) + " " + std::to_string(d.dy_mm) + " " + std::to_string(d.dz_mm) + " " +
                           std::to_string(d.rx_deg) + " " + std::to_string(d.ry_deg) + " " + std::to_string(d.rz_deg)},
           {"gain", c.controller.gain},
+          {"feature_gains", c.controller.featureGains},
           {"period_s", c.period},
           {"desired_depth_m", Zstar},
           {"width", c.width},

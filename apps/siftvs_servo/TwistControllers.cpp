@@ -57,6 +57,13 @@ public:
     m_servo.setLambda(config.gain);
     m_servo.setDesiredDepth(config.desiredDepth);
     m_servo.setVelocityLimits(config.maxLinear, config.maxAngular);
+    if (!config.featureGains.empty()) {
+      vpColVector gains(static_cast<unsigned int>(config.featureGains.size()));
+      for (unsigned int k = 0; k < gains.size(); ++k) {
+        gains[k] = config.featureGains[k];
+      }
+      m_servo.setFeatureGains(gains); // throws for a wrong count
+    }
   }
 
   vpColVector computeControlLaw(const Correspondences &c) override { return m_servo.computeControlLaw(c); }
@@ -245,9 +252,9 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     return std::make_unique<SiftMomentController>(config);
   case FeatureScheme::Points:
   case FeatureScheme::Moments:
-    if (config.oneToOne) {
-      throw Exception(Exception::Code::InvalidArgument,
-                      "--controller one-to-one applies to the SIFT-moment schemes (decoupled, coupled) only");
+    if (config.oneToOne || !config.featureGains.empty()) {
+      throw Exception(Exception::Code::InvalidArgument, "--controller one-to-one and --feature-gains apply to the "
+                                                        "SIFT-moment schemes (decoupled, coupled) only");
     }
     if (config.scheme == FeatureScheme::Points) {
       return std::make_unique<PointIbvsController>(config);

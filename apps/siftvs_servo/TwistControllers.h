@@ -35,6 +35,7 @@ struct ControllerConfig
   double desiredDepth = 0.25; //!< Z* along the optical axis at the reference pose, m
   double maxLinear = 0.2;   //!< twist limit, m/s
   double maxAngular = 1.0;  //!< twist limit, rad/s
+  std::vector<double> featureGains; //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
 };
 
 /*!

@@ -58,6 +58,9 @@ int main(int argc, char **argv)
   app.add_option("--reference", reference,
                  "move the reference pose from the scene's: \"dx dy dz rx ry rz\" (mm, deg), e.g. to put the "
                  "target off-centre as in the paper's Figure 2");
+  app.add_option("--feature-gains", config.controller.featureGains,
+                 "relative gain of each feature row, e.g. \"1 1 0.33 1\" for a slower depth (the paper's K)")
+      ->delimiter(' ');
   app.add_option("--texture", config.texture, "replacement target texture (PNG or JPEG)")->check(CLI::ExistingFile);
   app.add_option("--gain", config.controller.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
       ->check(CLI::PositiveNumber);

@@ -84,6 +84,12 @@ public:
 
   //! Gain \f$ \lambda \f$ (1/s, > 0).
   void setLambda(double lambda);
+  /*!
+    \brief Relative gain of each feature row, the diagonal of the paper's gain matrix K (default all 1):
+    \f$ \mathbf v = -\lambda L^{+} K \mathbf e \f$, or \f$ v_k = -\lambda K_k e_k / L_{kk} \f$ one-to-one.
+    \param gains dimension() entries in row order, each finite and > 0.
+  */
+  void setFeatureGains(const vpColVector &gains);
   //! Depth of the target at the desired pose along the optical axis (m, > 0).
   void setDesiredDepth(double Zstar);
   //! Depth model for L.
@@ -143,6 +149,7 @@ private:
   Controller m_controller;
   unsigned int m_dimension;
   double m_lambda = 0.5;
+  Eigen::Matrix<double, 6, 1> m_featureGains = Eigen::Matrix<double, 6, 1>::Ones();
   double m_Zstar = 0.3;
   DepthMode m_depthMode = DepthMode::ConstantDesired;
   PlaneDepth m_userPlane = PlaneDepth::constant(0.3);

@@ -58,6 +58,21 @@ void MomentServo::setLambda(double lambda)
 }
 
 
+// per-row gains (the diagonal of K)
+void MomentServo::setFeatureGains(const vpColVector &gains)
+{
+  if (gains.size() != m_dimension) {
+    throw Exception(Exception::Code::InvalidArgument, "MomentServo::setFeatureGains: needs one gain per feature row");
+  }
+  for (unsigned int k = 0; k < m_dimension; ++k) {
+    if (!(gains[k] > 0.0) || !std::isfinite(gains[k])) {
+      throw Exception(Exception::Code::InvalidArgument, "MomentServo::setFeatureGains: gains must be finite and > 0");
+    }
+    m_featureGains[k] = gains[k];
+  }
+}
+
+
 // desired depth in m
 void MomentServo::setDesiredDepth(double Zstar)
 {
@@ -203,7 +218,7 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
                       std::string(who) + ": the interaction matrix is singular (ratio of singular values " +
                           std::to_string(sv[d - 1] / sv[0]) + ")");
     }
-    vc = -m_lambda * svd.solve(e.head(d));
+    vc = -m_lambda * svd.solve(m_featureGains.head(d).cwiseProduct(e.head(d)));
   }
   else {
     // f_x, f_y live in the de-rotated (reference-aligned) frame: their (v_x, v_y) block is
@@ -213,13 +228,13 @@ vpColVector MomentServo::computeControlLaw(const Correspondences &correspondence
     if (!(std::abs(B.determinant()) > 1e-12)) {
       throw Exception(Exception::Code::DegeneratePointSet, std::string(who) + ": one-to-one controller: singular (v_x, v_y) block");
     }
-    vc.head<2>() = -m_lambda * B.inverse() * e.head<2>();
+    vc.head<2>() = -m_lambda * B.inverse() * m_featureGains.head<2>().cwiseProduct(e.head<2>());
     for (unsigned int k = 2; k < d; ++k) {
       if (!(std::abs(Lc(k, k)) > 1e-12)) {
         throw Exception(Exception::Code::DegeneratePointSet,
                         std::string(who) + ": one-to-one controller: diagonal element " + std::to_string(k) + " of L is zero");
       }
-      vc[k] = -m_lambda * e[k] / Lc(k, k);
+      vc[k] = -m_lambda * m_featureGains[k] * e[k] / Lc(k, k);
     }
   }
 

@@ -194,6 +194,55 @@ TEST(MomentServo, WeightNormalizationCancelsInAnInteractionBasedController)
   }
 }
 
+// iteration at which |value| first drops below 5 % of its first value
+template <typename Get>
+int firstBelowFivePercent(const SyntheticLoopResult &r, Get get)
+{
+  const double first = std::abs(get(r.history.front()));
+  for (const auto &h : r.history) {
+    if (h.error.size() > 0 && std::abs(get(h)) < 0.05 * first) {
+      return h.iteration;
+    }
+  }
+  return -1;
+}
+
+TEST(MomentServo, PaperCouplingArtefactsAppearWhenDepthConvergesSlower)
+{
+  // The paper's coupled 4DOF run: f_x compensated after ~12 iterations, task x error until ~25,
+  // a y disturbance. With one gain for every axis the uniform centroid's z coupling decays with z
+  // and barely shows; with z a third as fast (K_z = 1/3) on a set skewed right and down it does,
+  // and the decoupled centroid removes it.
+  SceneOptions options;
+  options.count = 80;
+  options.centreX = 0.06;
+  options.centreY = 0.03;
+  options.seed = 2;
+  const SyntheticScene scene(options);
+  const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
+  const vpHomogeneousMatrix start = displacedPose(cdMo, 0.02, 0.0, 0.04, 0.0, 0.0, 25.0 * kDeg);
+  vpColVector gains(4, 1.0);
+  gains[2] = 1.0 / 3.0;
+  SyntheticLoopResult runs[2];
+  for (int k = 0; k < 2; ++k) {
+    MomentServo servo = makeServo(k == 0 ? Scheme::Coupled4Dof : Scheme::Decoupled4Dof, Controller::OneToOne);
+    servo.setFeatureGains(gains);
+    runs[k] = runSyntheticServo(scene, servo, cdMo, start, loopOptions());
+    ASSERT_TRUE(runs[k].converged) << runs[k].stopReason;
+  }
+  const auto fx = [](const SyntheticLoopSample &h) { return h.error[0]; };
+  const auto tx = [](const SyntheticLoopSample &h) { return h.translation[0]; };
+  const int coupledFx = firstBelowFivePercent(runs[0], fx), coupledTx = firstBelowFivePercent(runs[0], tx);
+  const int decoupledFx = firstBelowFivePercent(runs[1], fx), decoupledTx = firstBelowFivePercent(runs[1], tx);
+  std::cout << "K_z = 1/3: coupled f_x 5 % at " << coupledFx << ", task x at " << coupledTx << ", max |y| "
+            << 1e3 * maxAbsTranslation(runs[0], 1) << " mm; decoupled " << decoupledFx << ", " << decoupledTx
+            << ", " << 1e3 * maxAbsTranslation(runs[1], 1) << " mm" << std::endl;
+  EXPECT_GE(coupledTx - coupledFx, 5);            // image error gone long before the task error
+  EXPECT_LE(std::abs(decoupledTx - decoupledFx), 1); // together
+  EXPECT_GT(maxAbsTranslation(runs[0], 1), 3.0 * maxAbsTranslation(runs[1], 1));
+  EXPECT_LT(maxAbsTranslation(runs[1], 1), 1e-3);
+}
+
 TEST(MomentServo, SixDofStartsConvergeUnderBothControllers)
 {
   const SyntheticScene scene = testScene();
@@ -365,6 +414,8 @@ TEST(MomentServo, BadInputThrowsAndKeepsTheLastGoodTwist)
   EXPECT_THROW(servo.setDesiredDepth(nan), Exception);
   EXPECT_THROW(servo.setLambda(-1.0), Exception);
   EXPECT_THROW(servo.setVelocityLimits(0.0, 1.0), Exception);
+  EXPECT_THROW(servo.setFeatureGains(vpColVector(6, 1.0)), Exception); // 4DOF has 4 rows
+  EXPECT_THROW(servo.setFeatureGains(vpColVector(4, 0.0)), Exception);
   servo.setDepthMode(DepthMode::UserPlane);
   servo.setDepthPlane(PlaneDepth{0.0, 0.0, -2.0}); // a plane behind the camera
   EXPECT_THROW(servo.computeControlLaw(good), Exception);
