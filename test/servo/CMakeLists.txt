@@ -28,3 +28,7 @@ servo_cli_test(katana_six_dof 2 "5 joints" ${servo} --scene katana --dof 6 --sch
   --out ${out} --no-plots)
 servo_cli_test(blank_target 1 "keypoints" ${servo} --scene free --dof 4 --scheme decoupled --initial "10 0 0 0 0 0"
   --texture ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/blank_texture.png --width 320 --height 240 --out ${out} --no-plots)
+servo_cli_test(feature_gains_baseline 2 "feature-gains" ${servo} --scene free --dof 4 --scheme points
+  --feature-gains "1 1 1 1" --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+servo_cli_test(feature_gains_count 2 "one gain per feature row" ${servo} --scene free --dof 4 --scheme decoupled
+  --feature-gains "1 1" --initial "0 0 0 0 0 0" --width 160 --height 120 --out ${out} --no-plots)
