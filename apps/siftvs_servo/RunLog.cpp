@@ -40,7 +40,7 @@ RunLog::RunLog(const std::string &directory) : m_directory(directory), m_csv(dir
 // one row, flushed
 void RunLog::add(const IterationRecord &r)
 {
-  m_records.push_back(r);
+  m_records.push_back(SummaryRow{r.iteration, r.inliers, r.t_mm, r.thetau_deg, r.times});
   m_csv << r.iteration << ',' << r.time << ',' << r.matches << ',' << r.inliers << ',';
   m_csv << (r.error.size() ? r.error.frobeniusNorm() : 0.0);
   for (unsigned int i = 0; i < 6; ++i) {
@@ -76,13 +76,13 @@ void RunLog::writeSummary(bool converged, const std::string &stopReason, const n
   double path = 0.0, matches = 0.0;
   std::vector<double> render, sift, match, features, control;
   for (std::size_t k = 0; k < m_records.size(); ++k) {
-    const IterationRecord &r = m_records[k];
+    const SummaryRow &r = m_records[k];
     for (int i = 0; i < 3; ++i) {
       maxT[i] = std::max(maxT[i], std::abs(r.t_mm[i]));
       maxR[i] = std::max(maxR[i], std::abs(r.thetau_deg[i]));
     }
     if (k > 0) {
-      const IterationRecord &p = m_records[k - 1];
+      const SummaryRow &p = m_records[k - 1];
       path += std::hypot(r.t_mm[0] - p.t_mm[0], r.t_mm[1] - p.t_mm[1], r.t_mm[2] - p.t_mm[2]);
     }
     if (r.times.sift > 0.0) { // rows where the whole pipeline ran (not the final pose row)
@@ -94,8 +94,8 @@ void RunLog::writeSummary(bool converged, const std::string &stopReason, const n
       control.push_back(r.times.control);
     }
   }
-  const IterationRecord last = m_records.empty() ? IterationRecord{} : m_records.back();
-  const IterationRecord first = m_records.empty() ? IterationRecord{} : m_records.front();
+  const SummaryRow last = m_records.empty() ? SummaryRow{} : m_records.back();
+  const SummaryRow first = m_records.empty() ? SummaryRow{} : m_records.front();
   s["final_task_error"] = {{"t_mm", last.t_mm}, {"thetau_deg", last.thetau_deg}};
   s["max_abs_task_error"] = {{"t_mm", maxT}, {"thetau_deg", maxR}};
   const double straight = std::hypot(first.t_mm[0], first.t_mm[1], first.t_mm[2]);

@@ -62,9 +62,19 @@ public:
                     const std::vector<std::string> &featureNames) const;
 
 private:
+  //! What summary.json needs of a row (no vectors: nothing to copy but numbers).
+  struct SummaryRow
+  {
+    int iteration = 0;
+    std::size_t inliers = 0;
+    std::array<double, 3> t_mm{};
+    std::array<double, 3> thetau_deg{};
+    StageTimes times;
+  };
+
   std::string m_directory;
   std::ofstream m_csv;
-  std::vector<IterationRecord> m_records;
+  std::vector<SummaryRow> m_records;
 };
 
 } // namespace siftvs::servo

@@ -1,6 +1,7 @@
 #include <siftvs/SyntheticServoLoop.h>
 
 #include <random>
+#include <utility>
 
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
@@ -64,7 +65,7 @@ SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, MomentServo &
       result.converged = converged;
       result.stopReason = converged ? "converged" : "iteration limit";
       result.iterations = k;
-      result.history.push_back(sample);
+      result.history.push_back(std::move(sample));
       return result;
     }
     const Correspondences c = view.correspondences(cMo, cdMo, options.noise, &rng);
@@ -76,12 +77,12 @@ SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, MomentServo &
     catch (const Exception &e) {
       result.stopReason = e.what();
       result.iterations = k;
-      result.history.push_back(sample);
+      result.history.push_back(std::move(sample));
       return result;
     }
     sample.error = servo.error();
     sample.velocity = v;
-    result.history.push_back(sample);
+    result.history.push_back(std::move(sample));
     robot.setVelocity(vpRobot::CAMERA_FRAME, v);
   }
 }
