@@ -90,7 +90,7 @@ int minimumModelMatches(Geometry geometry)
   case Geometry::Homography:
     return 4;
   case Geometry::Fundamental:
-    return 8; // OpenCV's RANSAC path needs more than the 7-point minimum
+    return 15; // below 15 points OpenCV 4.6's FM_RANSAC silently switches to LMedS, ignoring the threshold
   }
   return 0;
 }

@@ -101,13 +101,20 @@ void runGuarded(void (*fn)(void *), void *context, Exception::Code code, const c
   installErrorHandlers();
   std::jmp_buf env;
   std::jmp_buf *const previous = t_guard;
+  // Restores the previous guard however this call ends (return, or the throw below after MuJoCo
+  // longjmps back, or a C++ exception from fn), so t_guard never points at a dead jmp_buf. It lives
+  // at function scope, before setjmp: the longjmp returns into its scope and skips no destructor.
+  struct Restore
+  {
+    std::jmp_buf *previous;
+    ~Restore() { t_guard = previous; }
+  };
+  const Restore restore{previous};
   if (setjmp(env) == 0) {
     t_guard = &env;
     fn(context);
-    t_guard = previous;
     return;
   }
-  t_guard = previous;
   throw Exception(code, std::string(what) + ": " + t_errorMessage);
 }
 

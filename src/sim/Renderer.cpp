@@ -78,8 +78,7 @@ Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m),
     // The destructor does not run for a throwing constructor: free what was made here.
     if (m_glMade || m_gl.offFBO != 0)
       mjr_freeContext(&m_gl);
-    if (m_sceneMade)
-      mjv_freeScene(&m_scene);
+    mjv_freeScene(&m_scene); // safe on a defaulted scene, and frees a partly made one
     throw;
   }
   if (m_gl.currentBuffer != mjFB_OFFSCREEN) {

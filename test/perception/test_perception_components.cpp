@@ -35,7 +35,7 @@ TEST(PerceptionOptions, DefaultsAreValid)
   EXPECT_NO_THROW(validate(MatchOptions()));
   EXPECT_EQ(minimumModelMatches(Geometry::None), 0);
   EXPECT_EQ(minimumModelMatches(Geometry::Homography), 4);
-  EXPECT_EQ(minimumModelMatches(Geometry::Fundamental), 8);
+  EXPECT_EQ(minimumModelMatches(Geometry::Fundamental), 15); // FM_RANSAC falls back to LMedS below 15
   EXPECT_EQ(toString(Geometry::Homography), "homography");
 }
 

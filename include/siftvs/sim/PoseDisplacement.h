@@ -12,7 +12,8 @@
   about the new y axis by ry, then about the newest z axis by rz. The displaced camera's origin is at
   t in c_ref. The camera then starts at wMc = wMc_ref * cref_M_c.
   Example: (0, 0, -50, 0, 0, 10) moves the camera 50 mm back along its optical axis and turns it
-  10 deg about that axis (clockwise as seen in the image, since y points down).
+  10 deg about that axis (the camera turns clockwise as seen along its view, so the scene appears
+  to turn counter-clockwise in the image).
 */
 #ifndef SIFTVS_SIM_POSEDISPLACEMENT_H
 #define SIFTVS_SIM_POSEDISPLACEMENT_H

@@ -81,7 +81,7 @@ public:
 
   //! Colour image into I (resized if needed).
   void renderRgb(mjData *d, int camId, vpImage<vpRGBa> &I);
-  //! Grey image (ITU-R 601 luma, as vpImageConvert) into I.
+  //! Grey image (Rec. 709 weights, as vpImageConvert; OpenCV's BGR2GRAY uses Rec. 601) into I.
   void renderGray(mjData *d, int camId, vpImage<unsigned char> &I);
   //! Metric depth into Z.
   void renderDepth(mjData *d, int camId, vpImage<float> &Z);
