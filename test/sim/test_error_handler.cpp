@@ -5,6 +5,8 @@
 #include <siftvs/sim/Model.h>
 #include <siftvs/sim/ModelPaths.h>
 
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -122,6 +124,18 @@ TEST(ErrorHandler, NestedGuardsReportToTheInnermost)
     }
   });
   EXPECT_TRUE(innerCaught);
+}
+
+TEST(ErrorHandler, GuardIsReleasedWhenTheCallableThrows)
+{
+  // a C++ exception leaving the guarded callable must not leave the guard armed: a later error
+  // outside any guard is then recorded (and returns) instead of jumping into a dead frame
+  siftvs::sim::installErrorHandlers();
+  EXPECT_THROW(siftvs::sim::guardMujoco(Exception::Code::RenderError, "throwing call",
+                                        [] { throw std::runtime_error("not MuJoCo"); }),
+               std::runtime_error);
+  mju_error_s("after %s", "the throw");
+  EXPECT_EQ(siftvs::sim::lastUnguardedError(), "after the throw");
 }
 
 TEST(ErrorHandler, UnguardedErrorIsRecordedAndReturns)
