@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 
 #include <visp3/core/vpColVector.h>
@@ -69,6 +70,12 @@ protected:
   void pairWith(const AlignedCorrespondences &current, SiftFeature &desired);
   //! The desired keypoints aligned as if they were current (recomputed only after a new pairing).
   const AlignedCorrespondences &desiredView();
+  //! Prepares correspondences in this feature's own buffer (reused: no allocation once warm), for
+  //! the convenience buildFrom() overloads. Several features built from the same correspondences
+  //! should share one AlignedCorrespondences instead.
+  const AlignedCorrespondences &prepare(const Correspondences &correspondences, const PlaneDepth &depth);
+  //! Prints "name: label0 = s[0] label1 = s[1]" for the selected rows, one line.
+  void printValues(const char *name, std::initializer_list<const char *> labels, unsigned int select) const;
   //! Rows of \p rows kept by \p select, as a (#selected x 6) vpMatrix.
   vpMatrix selectRows(const Row6 *rows, unsigned int select) const;
   //! Stores row \p i of the current side's error interaction matrix.
@@ -81,6 +88,7 @@ protected:
 private:
   std::array<Row6, 2> m_errorRows{Row6::Zero(), Row6::Zero()};
   std::uint64_t m_pairId = 0; // shared by the two sides of one buildFrom()
+  AlignedCorrespondences m_prepared; // for prepare()
   Correspondences m_desiredSide;
   AlignedCorrespondences m_desiredView;
   PlaneDepth m_desiredDepth;

@@ -1,6 +1,5 @@
 #include <siftvs/FeatureLineDistortion.h>
 
-#include <iostream>
 #include <string>
 
 #include <visp3/core/vpDisplay.h>
@@ -63,13 +62,11 @@ void FeatureLineDistortion::buildFrom(const AlignedCorrespondences &aligned, Fea
 }
 
 
-// convenience: prepare then build
+// convenience: prepare (in this feature's reused buffer) then build
 void FeatureLineDistortion::buildFrom(const Correspondences &correspondences, const PlaneDepth &depth,
                                       FeatureLineDistortion &desired)
 {
-  AlignedCorrespondences aligned;
-  aligned.build(correspondences, depth);
-  buildFrom(aligned, desired);
+  buildFrom(prepare(correspondences, depth), desired);
 }
 
 
@@ -89,14 +86,7 @@ vpMatrix FeatureLineDistortion::interaction(unsigned int select)
 // one line with the selected values
 void FeatureLineDistortion::print(unsigned int select) const
 {
-  std::cout << "FeatureLineDistortion:";
-  if (FEATURE_LINE[0] & select) {
-    std::cout << " alpha = " << s[0];
-  }
-  if (FEATURE_LINE[1] & select) {
-    std::cout << " beta = " << s[1];
-  }
-  std::cout << std::endl;
+  printValues("FeatureLineDistortion", {"alpha", "beta"}, select);
 }
 
 

@@ -43,13 +43,11 @@ void FeatureMeanOrientation::buildFrom(const AlignedCorrespondences &aligned, Fe
 }
 
 
-// convenience: prepare then build
+// convenience: prepare (in this feature's reused buffer) then build
 void FeatureMeanOrientation::buildFrom(const Correspondences &correspondences, const PlaneDepth &depth,
                                        FeatureMeanOrientation &desired)
 {
-  AlignedCorrespondences aligned;
-  aligned.build(correspondences, depth);
-  buildFrom(aligned, desired);
+  buildFrom(prepare(correspondences, depth), desired);
 }
 
 

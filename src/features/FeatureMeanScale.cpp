@@ -1,7 +1,6 @@
 #include <siftvs/FeatureMeanScale.h>
 
 #include <cmath>
-#include <iostream>
 
 #include <visp3/core/vpDisplay.h>
 
@@ -66,13 +65,11 @@ void FeatureMeanScale::buildFrom(const AlignedCorrespondences &aligned, FeatureM
 }
 
 
-// convenience: prepare then build
+// convenience: prepare (in this feature's reused buffer) then build
 void FeatureMeanScale::buildFrom(const Correspondences &correspondences, const PlaneDepth &depth,
                                  FeatureMeanScale &desired)
 {
-  AlignedCorrespondences aligned;
-  aligned.build(correspondences, depth);
-  buildFrom(aligned, desired);
+  buildFrom(prepare(correspondences, depth), desired);
 }
 
 
@@ -92,11 +89,7 @@ vpMatrix FeatureMeanScale::interaction(unsigned int select)
 // one line with the value
 void FeatureMeanScale::print(unsigned int select) const
 {
-  std::cout << "FeatureMeanScale:";
-  if (FEATURE_LINE[0] & select) {
-    std::cout << (m_mode == ScaleMode::LogMean ? " mean ln(scale) = " : " mean scale = ") << s[0];
-  }
-  std::cout << std::endl;
+  printValues("FeatureMeanScale", {m_mode == ScaleMode::LogMean ? "mean ln(scale)" : "mean scale"}, select);
 }
 
 

@@ -1,6 +1,5 @@
 #include <siftvs/FeatureWeightedCentroid.h>
 
-#include <iostream>
 
 #include <visp3/core/vpDisplay.h>
 #include <visp3/core/vpMeterPixelConversion.h>
@@ -56,13 +55,11 @@ void FeatureWeightedCentroid::buildFrom(const AlignedCorrespondences &aligned, F
 }
 
 
-// convenience: prepare then build
+// convenience: prepare (in this feature's reused buffer) then build
 void FeatureWeightedCentroid::buildFrom(const Correspondences &correspondences, const PlaneDepth &depth,
                                         FeatureWeightedCentroid &desired)
 {
-  AlignedCorrespondences aligned;
-  aligned.build(correspondences, depth);
-  buildFrom(aligned, desired);
+  buildFrom(prepare(correspondences, depth), desired);
 }
 
 
@@ -84,14 +81,7 @@ vpMatrix FeatureWeightedCentroid::interaction(unsigned int select)
 // one line with the selected values
 void FeatureWeightedCentroid::print(unsigned int select) const
 {
-  std::cout << "FeatureWeightedCentroid:";
-  if (FEATURE_LINE[0] & select) {
-    std::cout << " x = " << s[0];
-  }
-  if (FEATURE_LINE[1] & select) {
-    std::cout << " y = " << s[1];
-  }
-  std::cout << std::endl;
+  printValues("FeatureWeightedCentroid", {"x", "y"}, select);
 }
 
 

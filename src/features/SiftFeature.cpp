@@ -1,6 +1,7 @@
 #include <siftvs/SiftFeature.h>
 
 #include <atomic>
+#include <iostream>
 
 #include <siftvs/Exception.h>
 
@@ -80,6 +81,29 @@ const AlignedCorrespondences &SiftFeature::desiredView()
     m_desiredViewValid = true;
   }
   return m_desiredView;
+}
+
+
+// the convenience overloads' preparation, in a reused buffer
+const AlignedCorrespondences &SiftFeature::prepare(const Correspondences &correspondences, const PlaneDepth &depth)
+{
+  m_prepared.build(correspondences, depth);
+  return m_prepared;
+}
+
+
+// one line with the selected values
+void SiftFeature::printValues(const char *name, std::initializer_list<const char *> labels, unsigned int select) const
+{
+  std::cout << name << ':';
+  unsigned int i = 0;
+  for (const char *label : labels) {
+    if (i < dim_s && (FEATURE_LINE[i] & select)) {
+      std::cout << ' ' << label << " = " << s[i];
+    }
+    ++i;
+  }
+  std::cout << std::endl;
 }
 
 

@@ -239,6 +239,36 @@ TEST(VpServoIntegration, DuplicateAndUnpairedDesiredFeatures)
   EXPECT_THROW(unbuilt.interaction(), Exception);
 }
 
+TEST(VpServoIntegration, PrintShowsTheSelectedRowsOnly)
+{
+  const ServoScene setup;
+  FeatureSet f;
+  f.build(setup.scene.correspondences(setup.cMo, setup.cdMo), PlaneDepth::constant(0.3));
+  testing::internal::CaptureStdout();
+  f.centroid.print(FeatureWeightedCentroid::selectY());
+  f.distortion.print();
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(out.find(" x = "), std::string::npos) << out;
+  EXPECT_NE(out.find("FeatureWeightedCentroid: y = "), std::string::npos) << out;
+  EXPECT_NE(out.find("FeatureLineDistortion: alpha = "), std::string::npos) << out;
+  EXPECT_NE(out.find(" beta = "), std::string::npos) << out;
+}
+
+TEST(VpServoIntegration, ConvenienceBuildEqualsTheSharedPreparation)
+{
+  // buildFrom(correspondences, depth, s*) prepares in the feature's own buffer; same result
+  const ServoScene setup;
+  const Correspondences c = setup.scene.correspondences(setup.cMo, setup.cdMo);
+  FeatureSet shared;
+  shared.build(c, PlaneDepth::constant(0.3));
+  FeatureLineDistortion d, dStar;
+  for (int k = 0; k < 2; ++k) { // twice: the reused buffer gives the same again
+    d.buildFrom(c, PlaneDepth::constant(0.3), dStar);
+    EXPECT_EQ(d.get_alpha(), shared.distortion.get_alpha());
+    EXPECT_EQ(dStar.get_beta(), shared.distortionStar.get_beta());
+  }
+}
+
 TEST(VpServoIntegration, MeanAndDesiredModesHonourTheWeightGuardOfThePair)
 {
   // a skewed set whose raw weight sum is below the default 0.05 but above 1e-3

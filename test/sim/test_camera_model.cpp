@@ -6,6 +6,8 @@
 #include <siftvs/sim/Scene.h>
 
 #include <gtest/gtest.h>
+
+#include "PoseCompare.h"
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpTranslationVector.h>
@@ -20,15 +22,7 @@ constexpr double kPoseTolerance = 1e-9;
 
 using siftvs::sim::Model;
 
-// Largest absolute entry of A - B.
-double maxDiff(const vpHomogeneousMatrix &A, const vpHomogeneousMatrix &B)
-{
-  double e = 0.0;
-  for (unsigned int r = 0; r < 4; ++r)
-    for (unsigned int c = 0; c < 4; ++c)
-      e = std::max(e, std::fabs(A[r][c] - B[r][c]));
-  return e;
-}
+using siftvs::sim::test::maxDiff;
 
 TEST(CameraModel, IntrinsicsFollowMujocosSymmetricFrustum)
 {

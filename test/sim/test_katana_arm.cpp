@@ -8,6 +8,8 @@
 #include <siftvs/sim/Scene.h>
 
 #include <gtest/gtest.h>
+
+#include "PoseCompare.h"
 #include <visp3/core/vpExponentialMap.h>
 
 #include <cmath>
@@ -43,15 +45,7 @@ vpColVector twist(double vx, double vy, double vz, double wx, double wy, double 
   return v;
 }
 
-// Largest absolute entry of A - B.
-double maxDiff(const vpHomogeneousMatrix &A, const vpHomogeneousMatrix &B)
-{
-  double e = 0.0;
-  for (unsigned int r = 0; r < 4; ++r)
-    for (unsigned int c = 0; c < 4; ++c)
-      e = std::max(e, std::fabs(A[r][c] - B[r][c]));
-  return e;
-}
+using siftvs::sim::test::maxDiff;
 
 // Fixture: the Katana scene at its reference keyframe.
 class KatanaArmTest : public ::testing::Test

@@ -3,6 +3,8 @@
 #include <siftvs/sim/PoseDisplacement.h>
 
 #include <gtest/gtest.h>
+
+#include "PoseCompare.h"
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpThetaUVector.h>
 
@@ -23,15 +25,7 @@ vpRotationMatrix axisRotation(int axis, double a)
   return vpRotationMatrix(tu);
 }
 
-// Largest absolute entry of A - B.
-double maxDiff(const vpHomogeneousMatrix &A, const vpHomogeneousMatrix &B)
-{
-  double e = 0.0;
-  for (unsigned int r = 0; r < 4; ++r)
-    for (unsigned int c = 0; c < 4; ++c)
-      e = std::max(e, std::fabs(A[r][c] - B[r][c]));
-  return e;
-}
+using siftvs::sim::test::maxDiff;
 
 TEST(PoseDisplacement, TranslationIsInMillimetresInTheReferenceFrame)
 {
