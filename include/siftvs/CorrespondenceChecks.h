@@ -15,7 +15,17 @@ namespace siftvs
 {
 
 /*!
-  \brief Throws unless every field of \p c is finite and both scales are > 0.
+  \brief Largest accepted |x|, |y| and scale of a keypoint, and |angle| in rad. A point 1000 focal
+  lengths off the axis is 89.94 deg from it, beyond any camera's view; past this, products in the
+  interaction matrices could overflow to infinity.
+*/
+constexpr double kMaxKeypointMagnitude = 1e3;
+//! Largest accepted inverse depth (1/m) at a keypoint: a depth of at least 1 micrometre.
+constexpr double kMaxInverseDepth = 1e6;
+
+/*!
+  \brief Throws unless every field of \p c is finite, both scales are > 0 and every field is within
+  kMaxKeypointMagnitude.
   \param c the correspondence; \param index its position in its set, for the message;
   \param who name of the caller.
   \throw siftvs::Exception InvalidValue.

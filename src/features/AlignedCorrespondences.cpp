@@ -31,10 +31,16 @@ void AlignedCorrespondences::build(const Correspondences &correspondences, const
   for (std::size_t i = 0; i < n; ++i) {
     const Correspondence &c = correspondences[i];
     checkCorrespondence(c, i, who);
-    if (!(depth.inverseDepth(c.current.x, c.current.y) > 0.0)) {
+    const double inverseDepth = depth.inverseDepth(c.current.x, c.current.y);
+    if (!(inverseDepth > 0.0)) {
       throw Exception(Exception::Code::InvalidValue, std::string(who) +
                                                          ": depth plane gives a non-positive depth at correspondence " +
                                                          std::to_string(i));
+    }
+    if (!(inverseDepth <= kMaxInverseDepth)) { // also catches an overflow of A x + B y + C
+      throw Exception(Exception::Code::InvalidValue,
+                      std::string(who) + ": depth plane gives a depth below 1 micrometre at correspondence " +
+                          std::to_string(i));
     }
     const double d = c.current.angle - c.desired.angle;
     sinDiff += std::sin(d);

@@ -16,10 +16,17 @@ bool isFinite(const SiftPoint &p)
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.scale) && std::isfinite(p.angle);
 }
 
+// true when no field of a keypoint exceeds the magnitude a camera can produce
+bool isInRange(const SiftPoint &p)
+{
+  return std::abs(p.x) <= kMaxKeypointMagnitude && std::abs(p.y) <= kMaxKeypointMagnitude &&
+         p.scale <= kMaxKeypointMagnitude && std::abs(p.angle) <= kMaxKeypointMagnitude;
+}
+
 } // namespace
 
 
-// finiteness and positive scales of one correspondence
+// finiteness, positive scales and magnitudes of one correspondence
 void checkCorrespondence(const Correspondence &c, std::size_t index, const char *who)
 {
   if (!isFinite(c.current) || !isFinite(c.desired)) {
@@ -29,6 +36,12 @@ void checkCorrespondence(const Correspondence &c, std::size_t index, const char 
   if (c.current.scale <= 0.0 || c.desired.scale <= 0.0) {
     throw Exception(Exception::Code::InvalidValue,
                     std::string(who) + ": correspondence " + std::to_string(index) + " has a non-positive scale");
+  }
+  if (!isInRange(c.current) || !isInRange(c.desired)) {
+    throw Exception(
+        Exception::Code::InvalidValue,
+        std::string(who) + ": correspondence " + std::to_string(index) +
+            " has a coordinate, scale or angle beyond 1e3 (normalized units, rad): not a camera's keypoint");
   }
 }
 

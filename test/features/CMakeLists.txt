@@ -15,6 +15,7 @@ set(SIFTVS_FEATURE_TESTS
   test_exception
   test_scale_depth
   test_outlier_rejection
+  test_correspondence_checks
 )
 foreach(t IN LISTS SIFTVS_FEATURE_TESTS)
   siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs::features siftvs::synthetic siftvs::control)
