@@ -18,6 +18,7 @@ option(SIFTVS_BUILD_APPS       "Build the headless command-line programs"       
 option(SIFTVS_BUILD_TESTS      "Build the GoogleTest suite (ctest)"                     ON)
 option(SIFTVS_BUILD_BENCHMARKS "Build the Google Benchmark programs"                    ON)
 option(SIFTVS_BUILD_EXAMPLES   "Build the examples in-tree"                             ON)
+option(SIFTVS_BUILD_FUZZERS    "Build the libFuzzer targets (clang; the fuzz preset)"    OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -50,6 +51,11 @@ endif()
 if(SIFTVS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+if(SIFTVS_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(test/fuzz)
 endif()
 
 include(siftvsPackaging)

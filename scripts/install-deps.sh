@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   clang-format-16 doxygen
+  clang-16 libfuzzer-16-dev libclang-rt-16-dev libomp-16-dev
   python3 python3-matplotlib ffmpeg
 )
 
