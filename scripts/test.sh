@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The test command: installs missing Debian packages, builds with the `ci` preset (warnings as
-# errors), installs the package, builds and runs the example as an external project against it
-# (find_package(siftvs)), then runs the whole ctest suite.
+# errors), installs the package, builds and runs the examples as external projects against it
+# (find_package(siftvs)), runs the whole ctest suite, then the sanitizer suite (`debug` preset:
+# AddressSanitizer and UBSan, a report fails its test) and every fuzz target for
+# SIFTVS_FUZZ_SECONDS (default 30) seconds.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -21,3 +23,9 @@ for example in servo_with_vpservo compare_with_point_ibvs; do
 done
 
 ctest --preset ci
+
+cmake --preset debug
+cmake --build --preset debug
+ctest --preset debug
+
+scripts/fuzz.sh "${SIFTVS_FUZZ_SECONDS:-30}"

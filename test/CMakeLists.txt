@@ -33,6 +33,9 @@ endif()
 if(SIFTVS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*(address|undefined)")
+  add_subdirectory(sanitizer)
+endif()
 
 # The house style (.clang-format, braces always) needs clang-format 16 for InsertBraces.
 find_program(SIFTVS_CLANG_FORMAT NAMES clang-format-16)
@@ -43,4 +46,12 @@ if(SIFTVS_CLANG_FORMAT)
   set_tests_properties(style.clang_format PROPERTIES LABELS style TIMEOUT 120)
 else()
   message(STATUS "siftvs: clang-format-16 not found; style.clang_format not added")
+endif()
+
+# Every relative link in README.md and docs/ names a file of the repository.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME doc.links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_links.py
+                                  ${PROJECT_SOURCE_DIR})
+  set_tests_properties(doc.links PROPERTIES LABELS style TIMEOUT 60)
 endif()
