@@ -2,13 +2,15 @@
 # The robustness study: each perturbation at three strengths, the decoupled scheme (both
 # controllers) against point IBVS, on the benchmark's 6DOF protocol (free camera, +-60 mm, +-20 deg
 # tilt, +-180 deg roll; the hand-eye error on the Katana's 4DOF protocol), STARTS starts each
-# (default 40); then the targets on 150 starts; then docs' table (scripts/robustness_table.py).
-# Usage: scripts/run_robustness.sh [OUT_DIR] [STARTS]   (default: results/robustness 40)
+# (default 40); then the targets and the large-start comparison on TARGET_STARTS starts (default
+# 150, the default protocol); then docs' table (scripts/robustness_table.py).
+# Usage: scripts/run_robustness.sh [OUT_DIR] [STARTS] [TARGET_STARTS]   (default: results/robustness 40 150)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 out=${1:-results/robustness}
 starts=${2:-40}
+target_starts=${3:-150}
 jobs=${SIFTVS_BENCHMARK_JOBS:-2}
 
 scripts/install-deps.sh
@@ -52,12 +54,12 @@ run objects_free6 --scene objects --camera free_camera --dof 6 --translation-mm 
 run objects_free6_plane --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
   --roll-deg 180 --geometry fundamental --depth plane
 
-# the targets, decoupled with the full L on 150 starts; the large-start comparison with point IBVS
+# the targets, decoupled with the full L on TARGET_STARTS starts; the large-start comparison with point IBVS
 target() {
   local name=$1
   shift
-  echo "== target: $name"
-  "$bench" "$@" "${common[@]}" --starts 150 --methods decoupled:full --out "$out/target_$name" \
+  echo "== target: $name ($target_starts starts)"
+  "$bench" "$@" "${common[@]}" --starts "$target_starts" --methods decoupled:full --out "$out/target_$name" \
     >"$out/target_$name.log" 2>&1
   grep '^| decoupled' "$out/target_$name/results.md" | head -n 1 | cut -d'|' -f2-3
 }
@@ -66,8 +68,8 @@ target intrinsics_10 "${free6[@]}" --intrinsics-error 10
 target depth_error_30 "${free6[@]}" --depth-error 30
 target wrong_matches_0.2_robust "${free6[@]}" --wrong-matches 0.2 --robust
 target objects "${free6[@]/free/objects}" --camera free_camera --geometry fundamental
-echo "== large starts: 100 mm, 30 deg, 180 deg"
-"$bench" --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 "${common[@]}" --starts 150 \
+echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
+"$bench" --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 "${common[@]}" --starts "$target_starts" \
   --methods decoupled:full,decoupled:one-to-one,points --out "$out/large" >"$out/large.log" 2>&1
 grep '^| [a-z]' "$out/large/results.md"
 
