@@ -78,7 +78,7 @@ def main(argv=None):
              "|---|---|" + "---|" * len(METHODS)]
     for _, _, what, strength, methods in rows:
         lines.append(f"| {what} | {strength} | " + " | ".join(cell(methods.get(m)) for m in METHODS) + " |")
-    lines += ["", "| target run (150 starts) | method | strict success, median iterations, residuals |", "|---|---|---|"]
+    lines += ["", "| target run | method | strict success, median iterations, residuals |", "|---|---|---|"]
     for name, methods in targets:
         for m, summary in methods.items():
             lines.append(f"| {name} | {m} | {cell(summary)} |")

@@ -5,6 +5,7 @@
 # (default 40); then the targets and the large-start comparison on TARGET_STARTS starts (default
 # 150, the default protocol); then docs' table (scripts/robustness_table.py).
 # Usage: scripts/run_robustness.sh [OUT_DIR] [STARTS] [TARGET_STARTS]   (default: results/robustness 40 150)
+# SIFTVS_ROBUSTNESS_ONLY=REGEX runs only the configurations whose name matches (e.g. '^image_noise|^target_').
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -12,6 +13,7 @@ out=${1:-results/robustness}
 starts=${2:-40}
 target_starts=${3:-150}
 jobs=${SIFTVS_BENCHMARK_JOBS:-2}
+only=${SIFTVS_ROBUSTNESS_ONLY:-}
 
 scripts/install-deps.sh
 cmake --preset release
@@ -26,6 +28,7 @@ common=(--width 640 --height 480 --max-iterations 150 --seed 1 --jobs "$jobs" --
 run() {
   local name=$1
   shift
+  [[ -z $only || $name =~ $only ]] || return 0
   echo "== $name"
   mkdir -p "$out"
   "$bench" "$@" "${common[@]}" --starts "$starts" --methods "$methods" --out "$out/$name" >"$out/$name.log" 2>&1
@@ -58,6 +61,7 @@ run objects_free6_plane --scene objects --camera free_camera --dof 6 --translati
 target() {
   local name=$1
   shift
+  [[ -z $only || target_$name =~ $only ]] || return 0
   echo "== target: $name ($target_starts starts)"
   "$bench" "$@" "${common[@]}" --starts "$target_starts" --methods decoupled:full --out "$out/target_$name" \
     >"$out/target_$name.log" 2>&1
@@ -68,10 +72,12 @@ target intrinsics_10 "${free6[@]}" --intrinsics-error 10
 target depth_error_30 "${free6[@]}" --depth-error 30
 target wrong_matches_0.2_robust "${free6[@]}" --wrong-matches 0.2 --robust
 target objects "${free6[@]/free/objects}" --camera free_camera --geometry fundamental
-echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
-"$bench" --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 "${common[@]}" --starts "$target_starts" \
-  --methods decoupled:full,decoupled:one-to-one,points --out "$out/large" >"$out/large.log" 2>&1
-grep '^| [a-z]' "$out/large/results.md"
+if [[ -z $only || large =~ $only ]]; then
+  echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
+  "$bench" --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 "${common[@]}" \
+    --starts "$target_starts" --methods decoupled:full,decoupled:one-to-one,points --out "$out/large" >"$out/large.log" 2>&1
+  grep '^| [a-z]' "$out/large/results.md"
+fi
 
 /usr/bin/python3 scripts/robustness_table.py --results "$out" --out "$out/robustness.md"
 cat "$out/robustness.md"
