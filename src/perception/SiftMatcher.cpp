@@ -101,9 +101,10 @@ SiftMatcher::SiftMatcher(const vpCameraParameters &cam, const SiftOptions &siftO
   requirePositiveFocal(cam, "SiftMatcher");
 }
 
-// camera and extraction settings come from the reference, so they match it by construction
+// camera and extraction settings come from the reference, so they match it by construction; both
+// arguments go through nonNull, as their evaluation order is unspecified (UBSan caught a null call)
 SiftMatcher::SiftMatcher(std::shared_ptr<const Reference> reference, const MatchOptions &matchOptions)
-  : SiftMatcher(nonNull(reference).camera(), reference->siftOptions(), matchOptions)
+  : SiftMatcher(nonNull(reference).camera(), nonNull(reference).siftOptions(), matchOptions)
 {
   setReference(std::move(reference));
 }
