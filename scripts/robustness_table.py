@@ -40,6 +40,17 @@ def describe(name):
     return name, ""
 
 
+def natural(name):
+    """Sort key that orders the numbers in a name by value: image_noise_2 before image_noise_10."""
+    key = []
+    for token in name.split("_"):
+        try:
+            key.append((0, float(token), ""))
+        except ValueError:
+            key.append((1, 0.0, token))
+    return key
+
+
 def cell(m):
     """'38/40 = 0.95 [0.83, 0.99], 54 it, 0.09 mm / 0.03°'."""
     if m is None:
@@ -73,12 +84,13 @@ def main(argv=None):
     if not rows and not targets:
         print(f"robustness_table.py: no results.json under {args.results}", file=sys.stderr)
         return 1
-    rows.sort(key=lambda r: (r[0], r[1]))
+    rows.sort(key=lambda r: (r[0], natural(r[1])))
     lines = ["| perturbation | strength | " + " | ".join(METHODS) + " |",
              "|---|---|" + "---|" * len(METHODS)]
     for _, _, what, strength, methods in rows:
         lines.append(f"| {what} | {strength} | " + " | ".join(cell(methods.get(m)) for m in METHODS) + " |")
-    lines += ["", "| target run | method | strict success, median iterations, residuals |", "|---|---|---|"]
+    if targets:
+        lines += ["", "| target run | method | strict success, median iterations, residuals |", "|---|---|---|"]
     for name, methods in targets:
         for m, summary in methods.items():
             lines.append(f"| {name} | {m} | {cell(summary)} |")

@@ -1,4 +1,4 @@
-# Tests of the Python figure and report scripts (scripts/plot_run.py, scripts/paper_figures.py).
+# Tests of the Python figure and report scripts (plot_run.py, paper_figures.py, robustness_table.py).
 # They need Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy; a `python3` earlier
 # on PATH (e.g. pyenv's) usually lacks matplotlib, so only /usr/bin is searched.
 find_program(SIFTVS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -24,4 +24,13 @@ if(_siftvs_plotting_ok)
 else()
   message(WARNING "scripts.plotting test skipped: /usr/bin/python3 with numpy and matplotlib "
                   "not found (apt-get install python3-matplotlib python3-numpy)")
+endif()
+
+# scripts/robustness_table.py needs only the standard library
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.robustness_table
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_table.py)
+  set_tests_properties(scripts.robustness_table PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Tests of scripts/robustness_table.py: configurations named as run_robustness.sh names them,
+each with a results.json in siftvs_benchmark's format, give one row per configuration in the order
+of the perturbations and their strengths by value, with each method's cell, and the target runs
+after them. Only the standard library.
+
+  python3 test/scripts/test_robustness_table.py [-v]
+"""
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+SCRIPTS_DIR = os.environ.get("SIFTVS_SCRIPTS_DIR") or os.path.normpath(
+    os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+sys.path.insert(0, SCRIPTS_DIR)
+import robustness_table as rt  # noqa: E402  (needs the path above)
+
+
+def summary(successes, n):
+    """A method's entry of results.json with the fields the table reads."""
+    return {"n": n, "strict_successes": successes, "strict_rate": successes / n, "strict_ci95": [0.5, 1.0],
+            "median_iterations": 54.0, "median_final_t_mm": 0.123, "median_final_r_deg": 0.045}
+
+
+class RobustnessTable(unittest.TestCase):
+    def write(self, root, name, methods):
+        os.makedirs(os.path.join(root, name))
+        with open(os.path.join(root, name, "results.json"), "w") as f:
+            json.dump({"methods": methods}, f)
+
+    def test_rows_in_order_of_perturbation_then_strength_by_value(self):
+        with tempfile.TemporaryDirectory() as root:
+            for name in ["image_noise_10", "none", "image_noise_2", "intrinsics_5", "target_image_noise_5"]:
+                self.write(root, name, {"decoupled:full": summary(9, 10), "points": summary(0, 10)})
+            out = os.path.join(root, "table.md")
+            self.assertEqual(rt.main(["--results", root, "--out", out]), 0)
+            with open(out) as f:
+                lines = f.read().splitlines()
+        rows = [line for line in lines if line.startswith("| ") and "---" not in line]
+        self.assertEqual([r.split(" | ")[0:2] for r in rows[1:5]],
+                         [["| none", "-"], ["| image noise", "2 grey levels (std)"],
+                          ["| image noise", "10 grey levels (std)"], ["| intrinsics off", "5 %"]])
+        self.assertIn("9/10 = 0.90 [0.50, 1.00], 54 it, 0.12 mm / 0.04°", rows[1])
+        self.assertIn("0/10 = 0.00 [0.50, 1.00] |", rows[1])  # no iterations without a success
+        self.assertIn("–", rows[1])  # decoupled:one-to-one was not run
+        self.assertTrue(any(r.startswith("| target_image_noise_5 | decoupled:full |") for r in rows))
+
+    def test_no_results_is_an_error(self):
+        with tempfile.TemporaryDirectory() as root:
+            self.assertEqual(rt.main(["--results", root, "--out", os.path.join(root, "t.md")]), 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
