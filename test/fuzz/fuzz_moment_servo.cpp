@@ -22,7 +22,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     servo.setLambda(in.inRange(0.01, 5.0));
     servo.setDesiredDepth(in.inRange(0.05, 2.0));
     servo.setVelocityLimits(maxLinear, maxAngular);
-    servo.setDepthMode(static_cast<DepthMode>(in.choice(3))); // UserPlane needs a plane: not fuzzed here
+    const auto depthMode = static_cast<DepthMode>(in.choice(4));
+    servo.setDepthMode(depthMode);
+    if (depthMode == DepthMode::UserPlane) { // any plane, as fuzz_features gives the features
+      servo.setDepthPlane(PlaneDepth{in.awkward(-5.0, 5.0), in.awkward(-5.0, 5.0), in.awkward(-1.0, 20.0)});
+    }
     servo.setScaleMode(in.choice(2) == 0 ? ScaleMode::Mean : ScaleMode::LogMean);
     servo.setOutlierRejection(in.choice(2) == 1);
     servo.setLineDistortionPairsPerKeypoint(in.choice(12));
