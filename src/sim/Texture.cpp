@@ -63,7 +63,16 @@ void replaceTexture(mjModel &m, int texId, const cv::Mat &image)
 void replaceTexture(mjModel &m, int texId, const std::string &imagePath)
 {
   checkTexture(m, texId);
-  const cv::Mat image = cv::imread(imagePath, cv::IMREAD_COLOR);
+  cv::Mat image;
+  try {
+    image = cv::imread(imagePath, cv::IMREAD_COLOR);
+  }
+  catch (const cv::Exception &e) {
+    // OpenCV throws, rather than returning an empty image, for a header whose size exceeds its
+    // limits (found by fuzz_texture: a PBM header claiming 555 555 555 columns)
+    throw Exception(Exception::Code::IoError,
+                    "siftvs::sim::replaceTexture: cannot read image '" + imagePath + "': " + e.what());
+  }
   if (image.empty()) {
     throw Exception(Exception::Code::IoError,
                     "siftvs::sim::replaceTexture: cannot read image '" + imagePath + "' (missing or not decodable)");

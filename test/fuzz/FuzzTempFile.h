@@ -1,4 +1,4 @@
-// A file the fuzz targets that read files write each input to: one per process, in TMPDIR.
+// The files the fuzz targets that read files write each input to: one directory per process, removed at exit.
 #ifndef SIFTVS_TEST_FUZZ_FUZZTEMPFILE_H
 #define SIFTVS_TEST_FUZZ_FUZZTEMPFILE_H
 
@@ -7,17 +7,16 @@
 #include <fstream>
 #include <string>
 
-#include <unistd.h>
+#include "../common/TemporaryDirectory.h"
 
 namespace siftvs::fuzz
 {
 
-//! TMPDIR (or /tmp) joined with \p name and this process's id, so parallel fuzzers do not collide.
+//! \p name in a directory of this process's own (mkdtemp), removed with its files at exit.
 inline std::string temporaryPath(const std::string &name)
 {
-  const char *dir = std::getenv("TMPDIR");
-  return std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/siftvs-fuzz-" + std::to_string(getpid()) + "-" +
-         name;
+  static const test::TemporaryDirectory directory("fuzz");
+  return (directory / name).string();
 }
 
 //! Writes \p size bytes to \p path, replacing it; aborts if that fails (the target could not test).

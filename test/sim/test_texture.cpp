@@ -130,6 +130,20 @@ TEST(Texture, BadInputsGiveDocumentedErrors)
     EXPECT_EQ(e.code(), Exception::Code::IoError);
   }
   fs::remove(notImage);
+  // a header whose size exceeds OpenCV's limits makes cv::imread throw cv::Exception (fuzz_texture)
+  const fs::path hugeHeader = tempPath("huge.pbm");
+  {
+    std::ofstream(hugeHeader, std::ios::binary) << "P4 555555555\n2\n";
+  }
+  try {
+    siftvs::sim::replaceTexture(*model.model(), tex, hugeHeader.string());
+    FAIL();
+  }
+  catch (const Exception &e) {
+    EXPECT_EQ(e.code(), Exception::Code::IoError);
+    EXPECT_NE(std::string(e.what()).find("huge.pbm"), std::string::npos) << e.what();
+  }
+  fs::remove(hugeHeader);
   const int skybox = model.id(mjOBJ_TEXTURE, "skybox");
   try {
     siftvs::sim::replaceTexture(*model.model(), skybox, cv::Mat(4, 4, CV_8UC3));
