@@ -63,6 +63,7 @@ target() {
   shift
   [[ -z $only || target_$name =~ $only ]] || return 0
   echo "== target: $name ($target_starts starts)"
+  mkdir -p "$out"
   "$bench" "$@" "${common[@]}" --starts "$target_starts" --methods decoupled:full --out "$out/target_$name" \
     >"$out/target_$name.log" 2>&1
   grep '^| decoupled' "$out/target_$name/results.md" | head -n 1 | cut -d'|' -f2-3
@@ -74,6 +75,7 @@ target wrong_matches_0.2_robust "${free6[@]}" --wrong-matches 0.2 --robust
 target objects "${free6[@]/free/objects}" --camera free_camera --geometry fundamental
 if [[ -z $only || large =~ $only ]]; then
   echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
+  mkdir -p "$out"
   "$bench" --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 "${common[@]}" \
     --starts "$target_starts" --methods decoupled:full,decoupled:one-to-one,points --out "$out/large" >"$out/large.log" 2>&1
   grep '^| [a-z]' "$out/large/results.md"
