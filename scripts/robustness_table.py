@@ -5,7 +5,9 @@ Usage: robustness_table.py --results DIR --out FILE.md
 Each subdirectory of DIR holding a results.json is one configuration; its name says which
 perturbation at which strength (see run_robustness.sh). Per method: strict success rate with its
 Wilson 95 % interval, median iterations to converge, median final translation (mm) and rotation
-(deg) over successes. Only the standard library is used.
+(deg) over successes. The target runs (target_*, large) follow in a second table, each method
+with why its runs stopped and, against the method it is paired with, the starts only one of them
+solves. Only the standard library is used.
 """
 import argparse
 import json
@@ -63,6 +65,21 @@ def cell(m):
     return text
 
 
+def stops(m):
+    """'settled 148, iteration limit 2': why the runs ended, most frequent first."""
+    reasons = sorted(m.get("stop_reasons", {}).items(), key=lambda kv: (-kv[1], kv[0]))
+    return ", ".join(f"{reason} {count}" for reason, count in reasons) or "–"
+
+
+def paired(m, key):
+    """The start indices of a paired comparison ('none' if empty), with the method it is paired with."""
+    if m.get("paired_with") is None:
+        return "–"
+    starts = m.get(key, [])
+    listed = ", ".join(str(s) for s in starts) if starts else "none"
+    return f"{listed} (vs {m['paired_with']})"
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description="The robustness table from run_robustness.sh's outputs")
     parser.add_argument("--results", required=True)
@@ -90,10 +107,13 @@ def main(argv=None):
     for _, _, what, strength, methods in rows:
         lines.append(f"| {what} | {strength} | " + " | ".join(cell(methods.get(m)) for m in METHODS) + " |")
     if targets:
-        lines += ["", "| target run | method | strict success, median iterations, residuals |", "|---|---|---|"]
+        lines += ["", "| target run | method | strict success, median iterations, residuals | stops | "
+                  "starts only this method solves | starts only the paired method solves |",
+                  "|---|---|---|---|---|---|"]
     for name, methods in targets:
         for m, summary in methods.items():
-            lines.append(f"| {name} | {m} | {cell(summary)} |")
+            lines.append(f"| {name} | {m} | {cell(summary)} | {stops(summary)} | "
+                         f"{paired(summary, 'solved_only_by_this')} | {paired(summary, 'solved_only_by_reference')} |")
     with open(args.out, "w") as f:
         f.write("\n".join(lines) + "\n")
     return 0

@@ -47,6 +47,21 @@ class RobustnessTable(unittest.TestCase):
         self.assertIn("–", rows[1])  # decoupled:one-to-one was not run
         self.assertTrue(any(r.startswith("| target_image_noise_5 | decoupled:full |") for r in rows))
 
+    def test_target_runs_list_stops_and_the_starts_only_one_method_solves(self):
+        with tempfile.TemporaryDirectory() as root:
+            full = dict(summary(9, 10), stop_reasons={"settled": 9, "centroid weights": 1})
+            points = dict(summary(8, 10), stop_reasons={"settled": 8, "iteration limit": 2},
+                          paired_with="decoupled:full", solved_only_by_this=[4], solved_only_by_reference=[2, 7])
+            self.write(root, "large", {"decoupled:full": full, "points": points})
+            out = os.path.join(root, "table.md")
+            self.assertEqual(rt.main(["--results", root, "--out", out]), 0)
+            with open(out) as f:
+                rows = [line for line in f.read().splitlines() if line.startswith("| large")]
+        self.assertEqual(len(rows), 2)
+        self.assertTrue(rows[0].endswith("| settled 9, centroid weights 1 | – | – |"), rows[0])
+        self.assertTrue(rows[1].endswith("| settled 8, iteration limit 2 | 4 (vs decoupled:full) | "
+                                         "2, 7 (vs decoupled:full) |"), rows[1])
+
     def test_no_results_is_an_error(self):
         with tempfile.TemporaryDirectory() as root:
             self.assertEqual(rt.main(["--results", root, "--out", os.path.join(root, "t.md")]), 1)
