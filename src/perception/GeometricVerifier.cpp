@@ -1,5 +1,6 @@
 #include <siftvs/perception/GeometricVerifier.h>
 
+#include <algorithm>
 #include <cstddef>
 
 #include <opencv2/calib3d.hpp>
@@ -36,6 +37,7 @@ void GeometricVerifier::verify(const std::vector<cv::KeyPoint> &current, const s
                                std::vector<std::pair<int, int>> &matches, cv::Mat &model)
 {
   model.release();
+  m_lastKeptHomography = false;
   if (m_options.geometry == Geometry::None) {
     return;
   }
@@ -58,6 +60,9 @@ void GeometricVerifier::verify(const std::vector<cv::KeyPoint> &current, const s
   else {
     model = cv::findFundamentalMat(m_refPts, m_curPts, method, m_options.ransacThresholdPx, m_options.ransacConfidence,
                                    m_options.ransacMaxIterations, m_mask);
+    if (!model.empty()) {
+      keepHomographyInliersWithoutParallax(method);
+    }
   }
   // no model (degenerate sample, e.g. all points collinear): nothing can be trusted
   if (model.empty()) {
@@ -71,6 +76,24 @@ void GeometricVerifier::verify(const std::vector<cv::KeyPoint> &current, const s
     }
   }
   matches.resize(kept);
+}
+
+// F's inliers must outnumber a homography's by fundamentalMinGain, else the view has too little parallax for F
+void GeometricVerifier::keepHomographyInliersWithoutParallax(int method)
+{
+  m_lastKeptHomography = false;
+  const cv::Mat H = cv::findHomography(m_refPts, m_curPts, method, m_options.ransacThresholdPx, m_homographyMask,
+                                       m_options.ransacMaxIterations, m_options.ransacConfidence);
+  if (H.empty()) {
+    return;
+  }
+  const auto count = [](const std::vector<unsigned char> &mask) {
+    return static_cast<double>(std::count_if(mask.begin(), mask.end(), [](unsigned char m) { return m != 0; }));
+  };
+  if (count(m_mask) <= (1.0 + m_options.fundamentalMinGain) * count(m_homographyMask)) {
+    m_mask.swap(m_homographyMask);
+    m_lastKeptHomography = true;
+  }
 }
 
 } // namespace siftvs::perception

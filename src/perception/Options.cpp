@@ -102,6 +102,9 @@ void validate(const MatchOptions &o)
   if (!std::isfinite(o.ransacConfidence) || o.ransacConfidence <= 0.0 || o.ransacConfidence >= 1.0) {
     reject(where, "ransacConfidence", "must be in (0, 1)", o.ransacConfidence);
   }
+  if (!std::isfinite(o.fundamentalMinGain) || o.fundamentalMinGain < 0.0) {
+    reject(where, "fundamentalMinGain", "must be finite and >= 0", o.fundamentalMinGain);
+  }
   if (o.ransacMaxIterations < 1) {
     reject(where, "ransacMaxIterations", "must be >= 1", o.ransacMaxIterations);
   }

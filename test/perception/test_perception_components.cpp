@@ -2,9 +2,11 @@
 // ratio/mutual matching, geometric verification and the SIFT extractor.
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -283,6 +285,94 @@ TEST(PerceptionGeometricVerifier, HomographyRejectsOutliers)
               1e-2)
         << toString(e);
   }
+}
+
+// Two views of points on two planes (Z = 1 m and, for every third point, Z = 0.7 m) seen by a pinhole
+// camera (f = 500 px, 320×240) from the reference and from a camera moved by baselineM along x and
+// turned 2° about y; every tenth match is wrong, its current point moved by 20–40 px in a random direction.
+OutlierSet makeTwoPlaneSet(double baselineM)
+{
+  OutlierSet s;
+  cv::RNG rng(11);
+  const double f = 500.0, cx = 160.0, cy = 120.0, a = 2.0 * M_PI / 180.0;
+  for (int k = 0; k < 150; ++k) {
+    const double Z = k % 3 == 0 ? 0.7 : 1.0;
+    const double X = rng.uniform(-0.3, 0.3) * Z, Y = rng.uniform(-0.22, 0.22) * Z;
+    // current frame: rotated by a about y, then shifted by -baseline along x
+    const double Xc = std::cos(a) * X + std::sin(a) * Z - baselineM, Zc = -std::sin(a) * X + std::cos(a) * Z;
+    const cv::Point2d p(cx + f * X / Z, cy + f * Y / Z);
+    cv::Point2d q(cx + f * Xc / Zc, cy + f * Y / Zc);
+    if (k % 10 == 5) {
+      const double r = rng.uniform(20.0, 40.0), phi = rng.uniform(0.0, 2.0 * M_PI);
+      q += cv::Point2d(r * std::cos(phi), r * std::sin(phi)); // wrong match
+    }
+    s.ref.emplace_back(cv::Point2f(p), 3.0f);
+    s.cur.emplace_back(cv::Point2f(q), 3.0f);
+    s.matches.emplace_back(k, k);
+  }
+  return s;
+}
+
+// how many of the matches left are wrong ones, and how many of the 1/3 on the near plane survived
+std::pair<int, int> wrongAndNearPlaneKept(const std::vector<std::pair<int, int>> &matches)
+{
+  int wrong = 0, nearPlane = 0;
+  for (const auto &[c, r] : matches) {
+    wrong += c % 10 == 5 ? 1 : 0;
+    nearPlane += (c % 3 == 0 && c % 10 != 5) ? 1 : 0;
+  }
+  return {wrong, nearPlane};
+}
+
+// Without a baseline F is not determined: OpenCV's F itself keeps the wrong matches that happen to lie on
+// lines through the epipole it picks, and the verifier keeps the homography's inliers instead (none wrong)
+TEST(PerceptionGeometricVerifier, FundamentalWithoutParallaxKeepsTheHomographysInliers)
+{
+  OutlierSet set = makeTwoPlaneSet(0.0);
+  std::vector<cv::Point2f> ref, cur;
+  for (std::size_t k = 0; k < set.ref.size(); ++k) {
+    ref.push_back(set.ref[k].pt);
+    cur.push_back(set.cur[k].pt);
+  }
+  std::vector<unsigned char> mask;
+  ASSERT_FALSE(cv::findFundamentalMat(ref, cur, cv::USAC_FAST, 2.0, 0.995, 2000, mask).empty());
+  int wrongPassingF = 0;
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    wrongPassingF += (mask[k] != 0 && k % 10 == 5) ? 1 : 0;
+  }
+  EXPECT_GT(wrongPassingF, 0) << "the degeneracy this guards against is gone";
+
+  MatchOptions mo;
+  mo.geometry = Geometry::Fundamental;
+  GeometricVerifier verifier{mo};
+  cv::Mat model;
+  verifier.verify(set.cur, set.ref, set.matches, model);
+  EXPECT_TRUE(verifier.lastKeptHomography());
+  EXPECT_FALSE(model.empty());
+  EXPECT_EQ(set.matches.size(), 135u); // 150 less the 15 wrong ones
+  EXPECT_EQ(wrongAndNearPlaneKept(set.matches).first, 0);
+}
+
+// With 10 cm of baseline the near plane is ~20 px of parallax away from the far plane's homography: F's
+// inliers outnumber H's, so F's are kept, the near plane's points among them
+TEST(PerceptionGeometricVerifier, FundamentalWithParallaxKeepsPointsOffThePlane)
+{
+  OutlierSet set = makeTwoPlaneSet(0.1);
+  MatchOptions mo;
+  mo.geometry = Geometry::Fundamental;
+  GeometricVerifier verifier{mo};
+  cv::Mat model;
+  verifier.verify(set.cur, set.ref, set.matches, model);
+  EXPECT_FALSE(verifier.lastKeptHomography());
+  const auto [wrong, nearPlane] = wrongAndNearPlaneKept(set.matches);
+  EXPECT_EQ(nearPlane, 45); // every correct match on the near plane (50 points, 5 of them wrong)
+  EXPECT_LE(wrong, 3) << "wrong matches along an epipolar line may pass; most must not";
+  EXPECT_GE(set.matches.size(), 135u);
+
+  // a homography alone keeps one plane only
+  OutlierSet planar = makeTwoPlaneSet(0.1);
+  GeometricVerifier{MatchOptions()}.verify(planar.cur, planar.ref, planar.matches, model);
+  EXPECT_LT(wrongAndNearPlaneKept(planar.matches).second, 10);
 }
 
 // USAC seeds its own generator: the result does not depend on OpenCV's or the C library's global RNG state

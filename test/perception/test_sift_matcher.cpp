@@ -384,6 +384,8 @@ TEST(SiftMatcherOptions, BadOptionsAreRejected)
       {"ransacThresholdPx", [](MatchOptions &o) { o.ransacThresholdPx = 0.0; }},
       {"ransacConfidence", [](MatchOptions &o) { o.ransacConfidence = 1.0; }},
       {"ransacMaxIterations", [](MatchOptions &o) { o.ransacMaxIterations = 0; }},
+      {"fundamentalMinGain", [](MatchOptions &o) { o.fundamentalMinGain = -0.1; }},
+      {"fundamentalMinGain", [](MatchOptions &o) { o.fundamentalMinGain = std::nan(""); }},
       {"minMatches", [](MatchOptions &o) { o.minMatches = 0; }},
       {"fullMatcher", [](MatchOptions &o) { o.fullMatcher = static_cast<FullMatcher>(5); }},
       {"kdTreeChecks", [](MatchOptions &o) { o.kdTreeChecks = 0; }},

@@ -158,6 +158,17 @@ struct MatchOptions
       2.0; //!< inlier distance in full-resolution pixels (transfer error or epipolar distance), > 0
   double ransacConfidence = 0.995; //!< robust estimator confidence, in (0, 1)
   int ransacMaxIterations = 2000;  //!< robust estimator iteration cap, >= 1
+  /*!
+    Geometry::Fundamental only: a homography is fitted as well (same threshold), and the fundamental
+    matrix's inliers are kept only when they outnumber the homography's by more than this fraction, >= 0;
+    otherwise the homography's are. Near the reference pose the baseline vanishes and F is not
+    determined (with no motion every skew-symmetric F fits every correct match), so RANSAC picks the F
+    that also fits wrong matches lying along one line; the view then has too little parallax for F to
+    check anything, and off-plane points are within the homography's threshold anyway. Measured on the
+    objects scene ([docs/robustness.md]): ~1–2 % of the matches at the goal are wrong and pass F.
+    A very large value always keeps the homography's inliers; 0 keeps F's unless H explains at least as many.
+  */
+  double fundamentalMinGain = 0.1;
   int minMatches = 8; //!< fewer final correspondences than this is an error, >= 1 (the model needs 4 or 15 anyway)
   FullMatcher fullMatcher = FullMatcher::KdTree; //!< search used when a frame is not tracked
   /*!
