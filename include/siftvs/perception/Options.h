@@ -163,9 +163,9 @@ struct MatchOptions
     matrix's inliers are kept only when they outnumber the homography's by more than this fraction, >= 0;
     otherwise the homography's are. Near the reference pose the baseline vanishes and F is not
     determined (with no motion every skew-symmetric F fits every correct match), so RANSAC picks the F
-    that also fits wrong matches lying along one line; the view then has too little parallax for F to
-    check anything, and off-plane points are within the homography's threshold anyway. Measured on the
-    objects scene ([docs/robustness.md]): ~1–2 % of the matches at the goal are wrong and pass F.
+    that also fits the wrong matches on lines through its epipole; the view then has too little parallax for F to
+    check anything, and off-plane points are within the homography's threshold anyway (docs/perception.md,
+    "The fundamental matrix near the goal").
     A very large value always keeps the homography's inliers; 0 keeps F's unless H explains at least as many.
   */
   double fundamentalMinGain = 0.1;
