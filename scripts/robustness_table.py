@@ -31,9 +31,24 @@ PERTURBATIONS = [
 METHODS = ["decoupled:full", "decoupled:one-to-one", "points"]
 
 
-def describe(name):
-    """(perturbation, strength) of a configuration name."""
+def from_protocol(name, protocol):
+    """The strength of a light change or a hand-eye error as the run's protocol.json recorded it, or None."""
+    perturbations = (protocol or {}).get("perturbations", {})
+    if name.startswith("light_") and "light_intensity" in perturbations:
+        return f"intensity ×{perturbations['light_intensity']:g}, azimuth {perturbations['light_azimuth_deg']:g}°"
+    if name.startswith("hand_eye_") and len(perturbations.get("hand_eye", [])) == 6:
+        t, r = perturbations["hand_eye"][:3], perturbations["hand_eye"][3:]
+        if not any(t) and not any(r):
+            return "none (the Katana's own baseline)"
+        return ", ".join(f"{v:g}" for v in t) + " mm / " + ", ".join(f"{v:g}" for v in r) + "°"
+    return None
+
+
+def describe(name, protocol=None):
+    """(perturbation, strength) of a configuration name (light and hand-eye strengths from its protocol)."""
     for prefix, what, unit in PERTURBATIONS:
+        if name.startswith(prefix) and from_protocol(name, protocol) is not None:
+            return what, from_protocol(name, protocol)
         if name == prefix or name.startswith(prefix):
             strength = name[len(prefix):].replace("_", " ") if name != prefix else "-"
             strength = strength.replace("scale", "(--depth scale)").replace("robust", "(--robust)")
@@ -91,11 +106,12 @@ def main(argv=None):
         if not os.path.isfile(path):
             continue
         with open(path) as f:
-            methods = json.load(f)["methods"]
+            results = json.load(f)
+        methods = results["methods"]
         if name.startswith("target_") or name == "large":
             targets.append((name, methods))
             continue
-        what, strength = describe(name)
+        what, strength = describe(name, results.get("protocol"))
         order = next(i for i, (p, _, _) in enumerate(PERTURBATIONS + [(name, "", "")]) if name.startswith(p))
         rows.append((order, name, what, strength, methods))
     if not rows and not targets:

@@ -62,6 +62,15 @@ class RobustnessTable(unittest.TestCase):
         self.assertTrue(rows[1].endswith("| settled 8, iteration limit 2 | 4 (vs decoupled:full) | "
                                          "2, 7 (vs decoupled:full) |"), rows[1])
 
+    def test_light_and_hand_eye_strengths_come_from_the_protocol(self):
+        self.assertEqual(rt.describe("light_0.6_45", {"perturbations": {"light_intensity": 0.6, "light_azimuth_deg": 45.0}}),
+                         ("light change", "intensity ×0.6, azimuth 45°"))
+        self.assertEqual(rt.describe("hand_eye_5", {"perturbations": {"hand_eye": [5.0, 5, 2, 3, 3, 2]}}),
+                         ("hand-eye error (Katana 4DOF)", "5, 5, 2 mm / 3, 3, 2°"))
+        self.assertEqual(rt.describe("hand_eye_none", {"perturbations": {"hand_eye": [0.0] * 6}})[1],
+                         "none (the Katana's own baseline)")
+        self.assertEqual(rt.describe("blur_2", {"perturbations": {"blur": 2.0}}), ("blur", "2 px (std)"))
+
     def test_no_results_is_an_error(self):
         with tempfile.TemporaryDirectory() as root:
             self.assertEqual(rt.main(["--results", root, "--out", os.path.join(root, "t.md")]), 1)
