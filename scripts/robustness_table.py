@@ -50,19 +50,23 @@ def describe(name, protocol=None):
         if name.startswith(prefix) and from_protocol(name, protocol) is not None:
             return what, from_protocol(name, protocol)
         if name == prefix or name.startswith(prefix):
-            strength = name[len(prefix):].replace("_", " ") if name != prefix else "-"
-            strength = strength.replace("scale", "(--depth scale)").replace("robust", "(--robust)")
-            strength = strength.replace("plane", "(--depth plane)").replace("free6", "6DOF free camera")
-            return what, (f"{strength} {unit}".strip() if strength != "-" else "-")
+            if name == prefix:
+                return what, "-"
+            flags = {"scale": "--depth scale", "robust": "--robust", "plane": "--depth plane"}
+            tokens = name[len(prefix):].split("_")
+            values = " ".join(t.replace("free6", "6DOF free camera") for t in tokens if t not in flags)
+            options = ", ".join(flags[t] for t in tokens if t in flags)
+            strength = f"{values} {unit}".strip() + (f" ({options})" if options else "")
+            return what, strength
     return name, ""
 
 
 def natural(name):
-    """Sort key that orders the numbers in a name by value: image_noise_2 before image_noise_10."""
+    """Sort key that orders the numbers in a name by magnitude: image_noise_2 before image_noise_10."""
     key = []
     for token in name.split("_"):
         try:
-            key.append((0, float(token), ""))
+            key.append((0, abs(float(token)), ""))  # strength grows with |k1| for the distortion too
         except ValueError:
             key.append((1, 0.0, token))
     return key
