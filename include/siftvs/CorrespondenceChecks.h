@@ -20,12 +20,18 @@ namespace siftvs
   interaction matrices could overflow to infinity.
 */
 constexpr double kMaxKeypointMagnitude = 1e3;
+/*!
+  \brief Smallest accepted keypoint scale (normalized units): a thousandth of a pixel at a focal length
+  of 1000 px, far below any SIFT keypoint. Smaller scales made the features' scale ratios overflow to
+  infinity (fuzz_features: a desired scale of 1.5e-154).
+*/
+constexpr double kMinKeypointScale = 1e-6;
 //! Largest accepted inverse depth (1/m) at a keypoint: a depth of at least 1 micrometre.
 constexpr double kMaxInverseDepth = 1e6;
 
 /*!
-  \brief Throws unless every field of \p c is finite, both scales are > 0 and every field is within
-  kMaxKeypointMagnitude.
+  \brief Throws unless every field of \p c is finite, both scales are > 0, and every field is within
+  kMaxKeypointMagnitude and both scales at least kMinKeypointScale.
   \param c the correspondence; \param index its position in its set, for the message;
   \param who name of the caller.
   \throw siftvs::Exception InvalidValue.

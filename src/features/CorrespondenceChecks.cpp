@@ -37,6 +37,11 @@ void checkCorrespondence(const Correspondence &c, std::size_t index, const char 
     throw Exception(Exception::Code::InvalidValue,
                     std::string(who) + ": correspondence " + std::to_string(index) + " has a non-positive scale");
   }
+  if (c.current.scale < kMinKeypointScale || c.desired.scale < kMinKeypointScale) {
+    throw Exception(Exception::Code::InvalidValue,
+                    std::string(who) + ": correspondence " + std::to_string(index) +
+                        " has a scale below 1e-6 (normalized units): not a camera's keypoint");
+  }
   if (!isInRange(c.current) || !isInRange(c.desired)) {
     throw Exception(
         Exception::Code::InvalidValue,

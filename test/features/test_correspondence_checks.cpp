@@ -52,6 +52,18 @@ TEST(CorrespondenceChecks, RefusesNonPositiveScales)
   EXPECT_NE(reasonOf(c).find("non-positive scale"), std::string::npos);
 }
 
+// fuzz_features: a desired scale of 1.5e-154 made a scale ratio, then its square, infinite
+TEST(CorrespondenceChecks, RefusesScalesNoCameraProduces)
+{
+  Correspondence c = sample(0.1, 0.1);
+  c.desired.scale = 1.49167e-154;
+  EXPECT_NE(reasonOf(c).find("scale below 1e-6"), std::string::npos);
+  c.desired.scale = kMinKeypointScale; // the bound itself is accepted
+  EXPECT_EQ(reasonOf(c), "none");
+  c.current.scale = 0.99 * kMinKeypointScale;
+  EXPECT_NE(reasonOf(c).find("scale below 1e-6"), std::string::npos);
+}
+
 TEST(CorrespondenceChecks, RefusesMagnitudesNoCameraProduces)
 {
   for (int field = 0; field < 4; ++field) {
