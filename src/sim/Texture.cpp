@@ -5,7 +5,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 namespace siftvs::sim
@@ -59,10 +63,49 @@ void replaceTexture(mjModel &m, int texId, const cv::Mat &image)
   std::memcpy(m.tex_rgb + m.tex_adr[texId], rgb.data, static_cast<std::size_t>(3) * w * h);
 }
 
+namespace
+{
+
+//! Largest side (px) of a PNG texture file accepted; MuJoCo textures are far smaller.
+constexpr std::uint32_t kMaxTextureFileSide = 16384;
+
+// Only PNG and JPEG are read, and a PNG's declared size is checked first: cv::imread allocates the
+// header's size before it reads any data, so a 15-byte PBM header claiming 899 969 x 969 pixels made it
+// allocate 2.6 GB (fuzz_texture). A JPEG's size is bounded by OpenCV's 2^30-pixel limit only.
+void checkImageHeader(const std::string &imagePath)
+{
+  std::array<unsigned char, 24> head{};
+  std::ifstream file(imagePath, std::ios::binary);
+  file.read(reinterpret_cast<char *>(head.data()), static_cast<std::streamsize>(head.size()));
+  const auto got = static_cast<std::size_t>(file.gcount());
+  const std::array<unsigned char, 8> png{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (got >= 24 && std::equal(png.begin(), png.end(), head.begin())) {
+    const auto be32 = [&](std::size_t at) {
+      return (std::uint32_t{head[at]} << 24) | (std::uint32_t{head[at + 1]} << 16) |
+             (std::uint32_t{head[at + 2]} << 8) | std::uint32_t{head[at + 3]};
+    };
+    if (be32(16) > kMaxTextureFileSide || be32(20) > kMaxTextureFileSide) {
+      throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: image '" + imagePath + "' declares " +
+                                                    std::to_string(be32(16)) + " x " + std::to_string(be32(20)) +
+                                                    " pixels, more than " + std::to_string(kMaxTextureFileSide) +
+                                                    " per side");
+    }
+    return;
+  }
+  if (got >= 3 && head[0] == 0xff && head[1] == 0xd8 && head[2] == 0xff) {
+    return;
+  }
+  throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: cannot read image '" + imagePath +
+                                                "' (missing, or not a PNG or JPEG file)");
+}
+
+} // namespace
+
 // IMREAD_COLOR drops alpha and expands grey, so every decodable file becomes 3-channel BGR.
 void replaceTexture(mjModel &m, int texId, const std::string &imagePath)
 {
   checkTexture(m, texId);
+  checkImageHeader(imagePath);
   cv::Mat image;
   try {
     image = cv::imread(imagePath, cv::IMREAD_COLOR);

@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <tuple>
 #include <unistd.h>
 
 namespace
@@ -144,6 +145,27 @@ TEST(Texture, BadInputsGiveDocumentedErrors)
     EXPECT_NE(std::string(e.what()).find("huge.pbm"), std::string::npos) << e.what();
   }
   fs::remove(hugeHeader);
+  // headers that make cv::imread allocate gigabytes before it reads any data (fuzz_texture: a 15-byte PBM
+  // claiming 899 969 x 969 pixels) are refused before decoding: only PNG and JPEG are read, and a PNG's
+  // declared size is checked
+  const std::string bigPbm = "P4 899969 969\n";
+  const std::string bigPng = std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x75\x30\0\0\x75\x30", 24); // 30000^2
+  for (const auto &[name, bytes, reason] :
+       {std::tuple{"big.pbm", bigPbm, "not a PNG or JPEG"}, std::tuple{"big.png", bigPng, "30000 x 30000 pixels"}}) {
+    const fs::path path = tempPath(name);
+    {
+      std::ofstream(path, std::ios::binary) << bytes;
+    }
+    try {
+      siftvs::sim::replaceTexture(*model.model(), tex, path.string());
+      FAIL() << name;
+    }
+    catch (const Exception &e) {
+      EXPECT_EQ(e.code(), Exception::Code::IoError);
+      EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+    }
+    fs::remove(path);
+  }
   const int skybox = model.id(mjOBJ_TEXTURE, "skybox");
   try {
     siftvs::sim::replaceTexture(*model.model(), skybox, cv::Mat(4, 4, CV_8UC3));

@@ -28,8 +28,9 @@ namespace siftvs::sim
 void replaceTexture(mjModel &m, int texId, const cv::Mat &image);
 
 /*!
-  \brief Loads an image file and overwrites 2d texture texId of m with it (see the overload).
-  \throws siftvs::Exception IoError if the file cannot be read or decoded
+  \brief Loads a PNG or JPEG file and overwrites 2d texture texId of m with it (see the overload).
+  \throws siftvs::Exception IoError if the file is missing, is not PNG or JPEG (by its first bytes), is a
+  PNG declaring more than 16384 px per side, or cannot be decoded
 */
 void replaceTexture(mjModel &m, int texId, const std::string &imagePath);
 
