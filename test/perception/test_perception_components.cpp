@@ -324,6 +324,19 @@ std::pair<int, int> wrongAndNearPlaneKept(const std::vector<std::pair<int, int>>
   return {wrong, nearPlane};
 }
 
+// verifies \p set in place with the fundamental matrix (default options otherwise); true when the
+// verifier kept the homography's inliers instead of F's
+bool verifyWithFundamental(OutlierSet &set)
+{
+  MatchOptions mo;
+  mo.geometry = Geometry::Fundamental;
+  GeometricVerifier verifier{mo};
+  cv::Mat model;
+  verifier.verify(set.cur, set.ref, set.matches, model);
+  EXPECT_FALSE(model.empty());
+  return verifier.lastKeptHomography();
+}
+
 // Without a baseline F is not determined: OpenCV's F itself keeps the wrong matches that happen to lie on
 // lines through the epipole it picks, and the verifier keeps the homography's inliers instead (none wrong)
 TEST(PerceptionGeometricVerifier, FundamentalWithoutParallaxKeepsTheHomographysInliers)
@@ -342,13 +355,7 @@ TEST(PerceptionGeometricVerifier, FundamentalWithoutParallaxKeepsTheHomographysI
   }
   EXPECT_GT(wrongPassingF, 0) << "the degeneracy this guards against is gone";
 
-  MatchOptions mo;
-  mo.geometry = Geometry::Fundamental;
-  GeometricVerifier verifier{mo};
-  cv::Mat model;
-  verifier.verify(set.cur, set.ref, set.matches, model);
-  EXPECT_TRUE(verifier.lastKeptHomography());
-  EXPECT_FALSE(model.empty());
+  EXPECT_TRUE(verifyWithFundamental(set));
   EXPECT_EQ(set.matches.size(), 135u); // 150 less the 15 wrong ones
   EXPECT_EQ(wrongAndNearPlaneKept(set.matches).first, 0);
 }
@@ -358,12 +365,7 @@ TEST(PerceptionGeometricVerifier, FundamentalWithoutParallaxKeepsTheHomographysI
 TEST(PerceptionGeometricVerifier, FundamentalWithParallaxKeepsPointsOffThePlane)
 {
   OutlierSet set = makeTwoPlaneSet(0.1);
-  MatchOptions mo;
-  mo.geometry = Geometry::Fundamental;
-  GeometricVerifier verifier{mo};
-  cv::Mat model;
-  verifier.verify(set.cur, set.ref, set.matches, model);
-  EXPECT_FALSE(verifier.lastKeptHomography());
+  EXPECT_FALSE(verifyWithFundamental(set));
   const auto [wrong, nearPlane] = wrongAndNearPlaneKept(set.matches);
   EXPECT_EQ(nearPlane, 45); // every correct match on the near plane (50 points, 5 of them wrong)
   EXPECT_LE(wrong, 3) << "wrong matches along an epipolar line may pass; most must not";
@@ -371,6 +373,7 @@ TEST(PerceptionGeometricVerifier, FundamentalWithParallaxKeepsPointsOffThePlane)
 
   // a homography alone keeps one plane only
   OutlierSet planar = makeTwoPlaneSet(0.1);
+  cv::Mat model;
   GeometricVerifier{MatchOptions()}.verify(planar.cur, planar.ref, planar.matches, model);
   EXPECT_LT(wrongAndNearPlaneKept(planar.matches).second, 10);
 }
