@@ -66,12 +66,69 @@ void replaceTexture(mjModel &m, int texId, const cv::Mat &image)
 namespace
 {
 
-//! Largest side (px) of a PNG texture file accepted; MuJoCo textures are far smaller.
+//! Largest side (px) of a PNG or JPEG texture file accepted; MuJoCo textures are far smaller.
 constexpr std::uint32_t kMaxTextureFileSide = 16384;
 
-// Only PNG and JPEG are read, and a PNG's declared size is checked first: cv::imread allocates the
+// Throws when a file declares more than kMaxTextureFileSide pixels on a side.
+void checkDeclaredSize(const std::string &imagePath, std::uint32_t width, std::uint32_t height)
+{
+  if (width > kMaxTextureFileSide || height > kMaxTextureFileSide) {
+    throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: image '" + imagePath + "' declares " +
+                                                  std::to_string(width) + " x " + std::to_string(height) +
+                                                  " pixels, more than " + std::to_string(kMaxTextureFileSide) +
+                                                  " per side");
+  }
+}
+
+// A big-endian integer of `bytes` bytes (at most 4) read from `file`; false at the end of the file.
+bool readBigEndian(std::ifstream &file, int bytes, std::uint32_t &value)
+{
+  value = 0;
+  for (int k = 0; k < bytes; ++k) {
+    const int c = file.get();
+    if (c == std::char_traits<char>::eof()) {
+      return false;
+    }
+    value = (value << 8) | static_cast<std::uint32_t>(c);
+  }
+  return true;
+}
+
+// Walks a JPEG's marker segments from after SOI to its frame header (SOFn) and checks the size it
+// declares; each segment is skipped by its length, so only a few bytes per segment are read.
+void checkJpegFrame(const std::string &imagePath, std::ifstream &file)
+{
+  file.clear();
+  file.seekg(2);
+  for (;;) {
+    std::uint32_t marker = 0;
+    do { // fill bytes 0xFF may precede a marker
+      if (!readBigEndian(file, 1, marker)) {
+        break;
+      }
+    } while (marker == 0xff);
+    const bool isFrame = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
+    std::uint32_t length = 0;
+    if (!file || marker == 0xda || marker == 0xd9 || !readBigEndian(file, 2, length) || length < 2) {
+      throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: cannot read image '" + imagePath +
+                                                    "' (a JPEG without a valid frame header before its data)");
+    }
+    if (isFrame) {
+      std::uint32_t precision = 0, height = 0, width = 0;
+      if (!readBigEndian(file, 1, precision) || !readBigEndian(file, 2, height) || !readBigEndian(file, 2, width)) {
+        throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: cannot read image '" + imagePath +
+                                                      "' (truncated JPEG frame header)");
+      }
+      checkDeclaredSize(imagePath, width, height);
+      return;
+    }
+    file.seekg(static_cast<std::streamoff>(length) - 2, std::ios::cur);
+  }
+}
+
+// Only PNG and JPEG are read, and the size each declares is checked first: cv::imread allocates the
 // header's size before it reads any data, so a 15-byte PBM header claiming 899 969 x 969 pixels made it
-// allocate 2.6 GB (fuzz_texture). A JPEG's size is bounded by OpenCV's 2^30-pixel limit only.
+// allocate 2.6 GB (fuzz_texture).
 void checkImageHeader(const std::string &imagePath)
 {
   std::array<unsigned char, 24> head{};
@@ -84,15 +141,11 @@ void checkImageHeader(const std::string &imagePath)
       return (std::uint32_t{head[at]} << 24) | (std::uint32_t{head[at + 1]} << 16) |
              (std::uint32_t{head[at + 2]} << 8) | std::uint32_t{head[at + 3]};
     };
-    if (be32(16) > kMaxTextureFileSide || be32(20) > kMaxTextureFileSide) {
-      throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: image '" + imagePath + "' declares " +
-                                                    std::to_string(be32(16)) + " x " + std::to_string(be32(20)) +
-                                                    " pixels, more than " + std::to_string(kMaxTextureFileSide) +
-                                                    " per side");
-    }
+    checkDeclaredSize(imagePath, be32(16), be32(20));
     return;
   }
   if (got >= 3 && head[0] == 0xff && head[1] == 0xd8 && head[2] == 0xff) {
+    checkJpegFrame(imagePath, file);
     return;
   }
   throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: cannot read image '" + imagePath +

@@ -146,12 +146,19 @@ TEST(Texture, BadInputsGiveDocumentedErrors)
   }
   fs::remove(hugeHeader);
   // headers that make cv::imread allocate gigabytes before it reads any data (fuzz_texture: a 15-byte PBM
-  // claiming 899 969 x 969 pixels) are refused before decoding: only PNG and JPEG are read, and a PNG's
-  // declared size is checked
+  // claiming 899 969 x 969 pixels) are refused before decoding: only PNG and JPEG are read, and the size
+  // each declares is checked (a JPEG's in its frame header, after an APP0 segment here)
   const std::string bigPbm = "P4 899969 969\n";
   const std::string bigPng = std::string("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x75\x30\0\0\x75\x30", 24); // 30000^2
+  const std::string app0("\xff\xd8\xff\xe0\0\x06JFIF", 10);
+  const std::string bigJpeg =
+      app0 + std::string("\xff\xc0\0\x0b\x08\x9c\x40\x4e\x20\x01\x01\x11\x00", 13); // 20000 x 40000
+  const std::string scanFirst = app0 + std::string("\xff\xda\0\x02", 4);
   for (const auto &[name, bytes, reason] :
-       {std::tuple{"big.pbm", bigPbm, "not a PNG or JPEG"}, std::tuple{"big.png", bigPng, "30000 x 30000 pixels"}}) {
+       {std::tuple{"big.pbm", bigPbm, "not a PNG or JPEG"}, std::tuple{"big.png", bigPng, "30000 x 30000 pixels"},
+        std::tuple{"big.jpg", bigJpeg, "20000 x 40000 pixels"},
+        std::tuple{"scan_first.jpg", scanFirst, "without a valid frame header"},
+        std::tuple{"truncated.jpg", app0 + std::string("\xff\xc0\0\x0b\x08\x9c", 6), "truncated JPEG frame header"}}) {
     const fs::path path = tempPath(name);
     {
       std::ofstream(path, std::ios::binary) << bytes;
