@@ -52,7 +52,8 @@ def describe(name, protocol=None):
         if name == prefix or name.startswith(prefix):
             if name == prefix:
                 return what, "-"
-            flags = {"scale": "--depth scale", "robust": "--robust", "plane": "--depth plane"}
+            flags = {"scale": "--depth scale", "robust": "--robust", "plane": "--depth plane",
+                     "spread": "--depth-feature spread"}
             tokens = name[len(prefix):].split("_")
             values = " ".join(t.replace("free6", "6DOF free camera") for t in tokens if t not in flags)
             options = ", ".join(flags[t] for t in tokens if t in flags)

@@ -73,6 +73,10 @@ target intrinsics_10 "${free6[@]}" --intrinsics-error 10
 target depth_error_30 "${free6[@]}" --depth-error 30
 target wrong_matches_0.2_robust "${free6[@]}" --wrong-matches 0.2 --robust
 target objects "${free6[@]/free/objects}" --camera free_camera --geometry fundamental
+# the depth feature from the keypoints' spread (docs/features.md, "Depth from positions") on the same starts
+target objects_spread "${free6[@]/free/objects}" --camera free_camera --geometry fundamental --depth-feature spread
+target none_spread "${free6[@]}" --depth-feature spread
+target large_spread --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 --depth-feature spread
 if [[ -z $only || large =~ $only ]]; then
   echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
   mkdir -p "$out"

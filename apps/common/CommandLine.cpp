@@ -30,6 +30,10 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config, Defe
                  "depth in the SIFT-moment interaction matrices: desired (Z*), scale (a constant from the SIFT scale "
                  "ratios) or plane (a plane fitted to them)")
       ->check(CLI::IsMember({"desired", "scale", "plane"}));
+  app.add_option("--depth-feature", deferred.depthFeature,
+                 "SIFT-moment schemes' depth feature: scale (the paper's mean SIFT scale), log-scale (mean log scale) "
+                 "or spread (log rms distance of the keypoints to their centroid)")
+      ->check(CLI::IsMember({"scale", "log-scale", "spread"}));
   app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));
   app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
       ->check(CLI::PositiveNumber);
@@ -112,6 +116,7 @@ void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoS
                    control::ControllerConfig &controller)
 {
   controller.depth = control::parseDepthMode(deferred.depth);
+  controller.depthFeature = control::parseScaleMode(deferred.depthFeature);
   spec.perturbations.intrinsicsError = 1e-2 * deferred.intrinsicsErrorPct;
   spec.perturbations.depthError = 1e-2 * deferred.depthErrorPct;
   spec.perturbations.handEye = sim::parseDisplacement(deferred.handEye);

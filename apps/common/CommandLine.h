@@ -21,6 +21,7 @@ struct DeferredOptions
   double settleMm = 0.1;                 //!< --settle-mm
   double settleDeg = 0.1;                //!< --settle-deg
   std::string depth = "desired";         //!< --depth
+  std::string depthFeature = "scale";    //!< --depth-feature
   double intrinsicsErrorPct = 0.0;       //!< --intrinsics-error
   double depthErrorPct = 0.0;            //!< --depth-error
   std::string handEye = "0 0 0 0 0 0";   //!< --hand-eye
@@ -32,7 +33,8 @@ void addPerturbationOptions(CLI::App &app, experiments::Perturbations &p, Deferr
 
 //! --scene, --texture, --width, --height, --reference (into \p deferred).
 void addSceneOptions(CLI::App &app, experiments::SimulatedServoSpec &spec, DeferredOptions &deferred);
-//! --dof, --gain, --feature-gains, --depth (into \p deferred; the method is the program's own option).
+//! --dof, --gain, --feature-gains, --robust, --depth and --depth-feature (into \p deferred; the method is the
+//! program's own option).
 void addControllerOptions(CLI::App &app, control::ControllerConfig &config, DeferredOptions &deferred);
 //! --max-iterations, --period, --settle-mm, --settle-deg (into \p deferred).
 void addLoopOptions(CLI::App &app, control::LoopOptions &options, DeferredOptions &deferred);

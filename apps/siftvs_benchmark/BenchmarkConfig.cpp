@@ -45,6 +45,7 @@ nlohmann::json protocolJson(const BenchmarkConfig &c)
       {"feature_gains", c.controller.featureGains},
       {"depth", control::depthModeName(c.controller.depth)},
       {"robust", c.controller.robust},
+      {"depth_feature", control::scaleModeName(c.controller.depthFeature)},
       {"max_linear_m_s", c.controller.maxLinear},
       {"max_angular_rad_s", c.controller.maxAngular},
       {"max_iterations", c.loop.maxIterations},

@@ -42,6 +42,7 @@ nlohmann::json configJson(const RunConfig &c, double Zstar)
           {"feature_gains", c.controller.featureGains},
           {"depth", control::depthModeName(c.controller.depth)},
           {"robust", c.controller.robust},
+          {"depth_feature", control::scaleModeName(c.controller.depthFeature)},
           {"period_s", c.loop.period},
           {"max_iterations", c.loop.maxIterations},
           {"settle_mm", 1e3 * c.loop.settle.translation},

@@ -131,7 +131,11 @@ public:
   }
   //! Speed limits (m/s, rad/s, > 0): the whole twist is scaled down so that both hold.
   void setVelocityLimits(double maxLinear, double maxAngular);
-  //! Mean scale or mean log-scale for f_z.
+  /*!
+    What f_z measures: the mean SIFT scale (ScaleMode::Mean, the paper's, the default), the mean log
+    scale, or the log rms spread of the keypoints' positions (ScaleMode::Spread: unbiased near the goal,
+    where SIFT's scale estimates stick to the reference's; docs/features.md, "Depth from positions").
+  */
   void setScaleMode(ScaleMode mode);
   //! Normalization of the decoupled weights.
   void setWeightNormalization(WeightNormalization normalization);

@@ -35,6 +35,7 @@ std::unique_ptr<TwistController> makeMomentController(const ControllerConfig &co
   servo.setVelocityLimits(config.maxLinear, config.maxAngular);
   servo.setDepthMode(config.depth);
   servo.setOutlierRejection(config.robust);
+  servo.setScaleMode(config.depthFeature);
   if (!config.featureGains.empty()) {
     vpColVector gains(static_cast<unsigned int>(config.featureGains.size()));
     for (unsigned int k = 0; k < gains.size(); ++k) {
@@ -146,6 +147,38 @@ std::string depthModeName(DepthMode mode)
 }
 
 
+// "scale", "log-scale", "spread"
+ScaleMode parseScaleMode(const std::string &name)
+{
+  if (name == "scale") {
+    return ScaleMode::Mean;
+  }
+  if (name == "log-scale") {
+    return ScaleMode::LogMean;
+  }
+  if (name == "spread") {
+    return ScaleMode::Spread;
+  }
+  throw Exception(Exception::Code::InvalidArgument,
+                  "unknown depth feature '" + name + "' (scale, log-scale or spread)");
+}
+
+
+// and back
+std::string scaleModeName(ScaleMode mode)
+{
+  switch (mode) {
+  case ScaleMode::Mean:
+    break;
+  case ScaleMode::LogMean:
+    return "log-scale";
+  case ScaleMode::Spread:
+    return "spread";
+  }
+  return "scale";
+}
+
+
 // the controller for a configuration
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
 {
@@ -172,10 +205,10 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     break;
   }
   if (config.method.oneToOne || !config.featureGains.empty() || config.depth != DepthMode::ConstantDesired ||
-      config.robust) {
-    throw Exception(Exception::Code::InvalidArgument, "the one-to-one controller, feature gains, depth from scale and "
-                                                      "robust means apply to the SIFT-moment schemes (decoupled, "
-                                                      "coupled) only");
+      config.robust || config.depthFeature != ScaleMode::Mean) {
+    throw Exception(Exception::Code::InvalidArgument, "the one-to-one controller, feature gains, depth from scale, "
+                                                      "robust means and the depth feature apply to the SIFT-moment "
+                                                      "schemes (decoupled, coupled) only");
   }
   const BaselineSettings settings{config.dof, config.gain, config.desiredDepth, config.maxLinear, config.maxAngular};
   if (config.method.scheme == FeatureScheme::Points) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <siftvs/Exception.h>
+
 #include <visp3/core/vpDisplay.h>
 
 namespace siftvs
@@ -17,6 +19,31 @@ void drawScale(const vpCameraParameters &cam, const Image &I, double meanScale, 
   const vpImagePoint centre(cam.get_v0(), cam.get_u0());
   vpDisplay::displayCircle(I, centre, static_cast<unsigned int>(0.5 * meanScale * cam.get_px() + 0.5), color, false,
                            thickness);
+}
+
+// the smallest accepted mean squared distance to the centroid (normalized units squared)
+constexpr double kMinSpreadSquared = 1e-12;
+
+// ln of the rms distance of the points point(i), i < n, to their centroid; throws when they coincide
+template <typename PointOf>
+double logRmsSpread(std::size_t n, PointOf point, Eigen::Vector2d &centroid)
+{
+  centroid.setZero();
+  for (std::size_t i = 0; i < n; ++i) {
+    centroid += point(i);
+  }
+  centroid /= static_cast<double>(n);
+  double m2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    m2 += (point(i) - centroid).squaredNorm();
+  }
+  m2 /= static_cast<double>(n);
+  if (!(m2 > kMinSpreadSquared)) {
+    throw Exception(Exception::Code::DegeneratePointSet,
+                    "FeatureMeanScale: the points coincide (rms distance to their centroid below 1e-6), their spread "
+                    "measures no depth");
+  }
+  return 0.5 * std::log(m2);
 }
 
 } // namespace
@@ -47,20 +74,68 @@ void FeatureMeanScale::computeMean(const AlignedCorrespondences &aligned, double
 }
 
 
-// s from the current scales, s* from the desired scales
+// (1/(n m2)) sum (p_i - centroid)^T L_p_i: the derivative of ln sqrt(m2), since sum (p_i - centroid) = 0
+void FeatureMeanScale::computeSpread(const AlignedCorrespondences &aligned, double &value, Row6 &L)
+{
+  const std::size_t n = aligned.size();
+  Eigen::Vector2d centroid;
+  value = logRmsSpread(
+      n, [&aligned](std::size_t i) { return Eigen::Vector2d(aligned.current(i).x, aligned.current(i).y); }, centroid);
+  L.setZero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const SiftPoint &p = aligned.current(i);
+    const Eigen::Vector2d offset(p.x - centroid.x(), p.y - centroid.y());
+    L += offset.transpose() * pointInteraction(p.x, p.y, aligned.inverseDepth(i));
+  }
+  L /= static_cast<double>(n) * std::exp(2.0 * value);
+}
+
+
+// the current value and row, as the mode says
+void FeatureMeanScale::compute(const AlignedCorrespondences &aligned, double &value, Row6 &L) const
+{
+  if (m_mode == ScaleMode::Spread) {
+    computeSpread(aligned, value, L);
+  }
+  else {
+    computeMean(aligned, value, L);
+  }
+}
+
+
+// the value of the desired keypoints, as the mode says
+double FeatureMeanScale::desiredValue(const AlignedCorrespondences &aligned) const
+{
+  const std::size_t n = aligned.size();
+  if (m_mode == ScaleMode::Spread) {
+    Eigen::Vector2d centroid;
+    return logRmsSpread(
+        n,
+        [&aligned](std::size_t i) {
+          return Eigen::Vector2d(aligned.desiredKeypoint(i).x, aligned.desiredKeypoint(i).y);
+        },
+        centroid);
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sd = aligned.desiredKeypoint(i).scale;
+    sum += m_mode == ScaleMode::LogMean ? std::log(sd) : sd;
+  }
+  return sum / static_cast<double>(n);
+}
+
+
+// s from the current keypoints, s* from the desired ones (both computed before anything is changed)
 void FeatureMeanScale::buildFrom(const AlignedCorrespondences &aligned, FeatureMeanScale &desired)
 {
-  double value = 0.0, desiredValue = 0.0;
+  double value = 0.0;
   Row6 L;
-  computeMean(aligned, value, L);
-  for (std::size_t i = 0; i < aligned.size(); ++i) {
-    const double sd = aligned.desiredKeypoint(i).scale;
-    desiredValue += m_mode == ScaleMode::LogMean ? std::log(sd) : sd;
-  }
+  compute(aligned, value, L);
+  const double desiredSide = desiredValue(aligned);
   s[0] = value;
   setErrorRow(0, L);
   desired.m_mode = m_mode;
-  desired.s[0] = desiredValue / static_cast<double>(aligned.size());
+  desired.s[0] = desiredSide;
   pairWith(aligned, desired);
 }
 
@@ -80,16 +155,26 @@ vpMatrix FeatureMeanScale::interaction(unsigned int select)
   Row6 L = errorInteractionRow(0);
   if (isDesired()) {
     double value = 0.0;
-    computeMean(desiredView(), value, L);
+    compute(desiredView(), value, L);
   }
   return selectRows(&L, select);
+}
+
+
+// the drawn circle's diameter, normalized units: the mean scale, or twice the rms spread
+double FeatureMeanScale::diameter() const
+{
+  return m_mode == ScaleMode::Spread ? 2.0 * std::exp(s[0]) : m_mode == ScaleMode::LogMean ? std::exp(s[0]) : s[0];
 }
 
 
 // one line with the value
 void FeatureMeanScale::print(unsigned int select) const
 {
-  printValues("FeatureMeanScale", {m_mode == ScaleMode::LogMean ? "mean ln(scale)" : "mean scale"}, select);
+  const char *name = m_mode == ScaleMode::Spread    ? "ln rms spread"
+                     : m_mode == ScaleMode::LogMean ? "mean ln(scale)"
+                                                    : "mean scale";
+  printValues("FeatureMeanScale", {name}, select);
 }
 
 
@@ -97,7 +182,7 @@ void FeatureMeanScale::print(unsigned int select) const
 void FeatureMeanScale::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color,
                                unsigned int thickness) const
 {
-  drawScale(cam, I, m_mode == ScaleMode::LogMean ? std::exp(s[0]) : s[0], color, thickness);
+  drawScale(cam, I, diameter(), color, thickness);
 }
 
 
@@ -105,7 +190,7 @@ void FeatureMeanScale::display(const vpCameraParameters &cam, const vpImage<unsi
 void FeatureMeanScale::display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color,
                                unsigned int thickness) const
 {
-  drawScale(cam, I, m_mode == ScaleMode::LogMean ? std::exp(s[0]) : s[0], color, thickness);
+  drawScale(cam, I, diameter(), color, thickness);
 }
 
 

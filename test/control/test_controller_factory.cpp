@@ -101,6 +101,21 @@ TEST(ControllerFactory, RejectsUnsupportedCombinations)
   config.desiredDepth = 0.3;
   config.featureGains = {1, 1}; // 4DOF has four rows
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
+  config = ControllerConfig{};
+  config.method = Method::parse("points");
+  config.depthFeature = ScaleMode::Spread; // point IBVS has no f_z
+  EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
+  config.method = Method::parse("decoupled:full");
+  EXPECT_NE(makeController(config), nullptr);
+}
+
+TEST(ControllerFactory, DepthFeatureNamesRoundTrip)
+{
+  for (ScaleMode mode : {ScaleMode::Mean, ScaleMode::LogMean, ScaleMode::Spread}) {
+    EXPECT_EQ(parseScaleMode(scaleModeName(mode)), mode);
+  }
+  EXPECT_EQ(scaleModeName(ScaleMode::Mean), "scale");
+  EXPECT_EQ(codeOf([] { parseScaleMode("area"); }), Exception::Code::InvalidArgument);
 }
 
 } // namespace

@@ -1,8 +1,11 @@
-// FeatureMeanScale: interaction against finite differences (mean and log modes), depth-only
-// sensitivity on a fronto-parallel plane, exact value of the log mode under a depth change.
+// FeatureMeanScale: interaction against finite differences (mean, log and spread modes), depth-only
+// sensitivity on a fronto-parallel plane, exact value of the log and spread modes under a depth change,
+// coincident points refused by the spread mode.
+#include <siftvs/Exception.h>
 #include <siftvs/FeatureMeanScale.h>
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -22,11 +25,10 @@ using test::FeatureEvaluation;
 
 TEST(MeanScale, AnalyticMatchesFiniteDifferences)
 {
-  for (ScaleMode mode : {ScaleMode::Mean, ScaleMode::LogMean}) {
+  for (ScaleMode mode : {ScaleMode::Mean, ScaleMode::LogMean, ScaleMode::Spread}) {
     FeatureEvaluation<FeatureMeanScale> eval{[mode] { return FeatureMeanScale(mode); }};
     const double worst = checkAgainstFiniteDifferences(eval, kRandomPoses, kInteractionTolerance, 31);
-    std::cout << "[ mean scale " << (mode == ScaleMode::Mean ? "mean" : "log") << " ] max relative error " << worst
-              << std::endl;
+    std::cout << "[ mean scale mode " << static_cast<int>(mode) << " ] max relative error " << worst << std::endl;
   }
 }
 
@@ -45,6 +47,47 @@ TEST(MeanScale, LogModeMeasuresTheDepthRatioExactly)
   EXPECT_NEAR(L[0][2], 1.0 / 0.25, 1e-12); // 1/Z in log mode
   EXPECT_NEAR(L[0][0], 0.0, 1e-15);
   EXPECT_NEAR(L[0][5], 0.0, 1e-15);
+}
+
+TEST(MeanScale, SpreadModeMeasuresTheDepthRatioExactly)
+{
+  SceneOptions options;
+  options.count = 40;
+  const SyntheticScene scene(options);
+  const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
+  FeatureMeanScale s(ScaleMode::Spread), sStar(ScaleMode::Spread);
+  // 0.05 m closer with a lateral shift and a roll: on a parallel plane every distance grows by Z*/Z
+  s.buildFrom(scene.correspondences(displacedPose(cdMo, 0.02, -0.01, 0.05, 0, 0, 0.8), cdMo),
+              PlaneDepth::constant(0.25), sStar);
+  EXPECT_NEAR(s.error(sStar)[0], std::log(0.3 / 0.25), 1e-12);
+  const vpMatrix L = s.interaction();
+  EXPECT_NEAR(L[0][2], 1.0 / 0.25, 1e-12); // 1/Z, like the log mode
+  EXPECT_NEAR(L[0][0], 0.0, 1e-12);        // sum of (p_i - centroid) vanishes: no lateral coupling
+  EXPECT_NEAR(L[0][1], 0.0, 1e-12);
+  EXPECT_NEAR(L[0][5], 0.0, 1e-12); // a roll keeps distances
+}
+
+TEST(MeanScale, SpreadModeRefusesCoincidentPoints)
+{
+  SiftPoint a;
+  a.x = 0.01;
+  a.y = -0.02;
+  a.scale = 0.01;
+  SiftPoint b = a;
+  b.x = 0.05;
+  const Correspondences coincidentCurrent{{a, a}, {a, b}, {a, a}};
+  const Correspondences coincidentDesired{{a, a}, {b, a}, {a, a}};
+  for (const Correspondences &c : {coincidentCurrent, coincidentDesired}) {
+    FeatureMeanScale s(ScaleMode::Spread), sStar(ScaleMode::Spread);
+    try {
+      s.buildFrom(c, PlaneDepth::constant(0.3), sStar);
+      ADD_FAILURE() << "coincident points accepted";
+    }
+    catch (const Exception &e) {
+      EXPECT_EQ(e.code(), Exception::Code::DegeneratePointSet);
+      EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(MeanScale, DesiredSideGivesTheInteractionAtTheDesiredPose)

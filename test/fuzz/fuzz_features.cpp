@@ -52,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     break;
   }
   case 1: {
-    const auto mode = in.choice(2) == 0 ? ScaleMode::Mean : ScaleMode::LogMean;
+    const auto mode = static_cast<ScaleMode>(in.choice(3)); // Mean, LogMean, Spread
     FeatureMeanScale s(mode), sStar(mode);
     exercise(s, sStar, correspondences, depth);
     break;

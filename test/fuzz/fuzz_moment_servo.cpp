@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     if (depthMode == DepthMode::UserPlane) { // any plane, as fuzz_features gives the features
       servo.setDepthPlane(PlaneDepth{in.awkward(-5.0, 5.0), in.awkward(-5.0, 5.0), in.awkward(-1.0, 20.0)});
     }
-    servo.setScaleMode(in.choice(2) == 0 ? ScaleMode::Mean : ScaleMode::LogMean);
+    servo.setScaleMode(static_cast<ScaleMode>(in.choice(3))); // Mean, LogMean, Spread
     servo.setOutlierRejection(in.choice(2) == 1);
     servo.setLineDistortionPairsPerKeypoint(in.choice(12));
   }

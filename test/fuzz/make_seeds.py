@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the fuzz targets' seed inputs into DIR/<target>/: valid inputs for the parsers (a start
-file, tiny PNG and PPM images) and a few byte strings for the targets that decode bytes themselves.
+file, tiny PNG, JPEG and PPM images) and a few byte strings for the targets that decode bytes themselves.
 Generated rather than committed, so the repository holds no binary files."""
 import os
 import struct
@@ -28,6 +28,19 @@ def ppm(width, height):
     return b"P6\n%d %d\n255\n" % (width, height) + pixels
 
 
+def jpeg():
+    """A valid 8x8 grey baseline JPEG, all DCT coefficients zero: one-code Huffman tables (DC
+    category 0, AC end of block) and two code bits in the scan."""
+    def segment(marker, body):
+        return b"\xff" + bytes([marker]) + struct.pack(">H", len(body) + 2) + body
+
+    one_code = bytes([1] + [0] * 15) + b"\x00"
+    return (b"\xff\xd8" + segment(0xE0, b"JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00") +
+            segment(0xDB, b"\x00" + bytes([1] * 64)) + segment(0xC0, b"\x08\x00\x08\x00\x08\x01\x01\x11\x00") +
+            segment(0xC4, b"\x00" + one_code) + segment(0xC4, b"\x10" + one_code) +
+            segment(0xDA, b"\x01\x01\x00\x00\x3f\x00") + b"\x3f\xff\xd9")
+
+
 SEEDS = {
     "fuzz_starts_file": {
         "header.csv": b"dx dy dz rx ry rz\n10 -5 20 3 -2 90\n# comment\n\n0,0,0,0,0,0\n",
@@ -39,6 +52,7 @@ SEEDS = {
         "rgb.png": png(7, 3, 3),
         "tiny.ppm": ppm(4, 4),
         "truncated.png": png(6, 6, 3)[:40],
+        "grey.jpg": jpeg(),
     },
     "fuzz_moment_servo": {
         "zeros": bytes(64),

@@ -33,3 +33,7 @@ servo_cli_test(feature_gains_baseline 2 "feature gains" ${servo} --scene free --
   --feature-gains "1 1 1 1" --initial "0 0 0 0 0 0" --out ${out} --no-plots)
 servo_cli_test(feature_gains_count 2 "one gain per feature row" ${servo} --scene free --dof 4 --scheme decoupled
   --feature-gains "1 1" --initial "0 0 0 0 0 0" --width 160 --height 120 --out ${out} --no-plots)
+servo_cli_test(bad_depth_feature 2 "depth-feature" ${servo} --scene free --dof 4 --scheme decoupled
+  --depth-feature area --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+servo_cli_test(depth_feature_baseline 2 "depth feature" ${servo} --scene free --dof 4 --scheme points
+  --depth-feature spread --initial "0 0 0 0 0 0" --out ${out} --no-plots)

@@ -66,8 +66,14 @@ struct ControllerConfig
   double maxAngular = 1.0;          //!< twist limit, rad/s
   std::vector<double> featureGains; //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
   DepthMode depth = DepthMode::ConstantDesired; //!< depth model of the SIFT-moment schemes (the baselines use Z*)
-  bool robust = false; //!< SIFT-moment schemes: trimmed means (MomentServo::setOutlierRejection)
+  bool robust = false;                      //!< SIFT-moment schemes: trimmed means (MomentServo::setOutlierRejection)
+  ScaleMode depthFeature = ScaleMode::Mean; //!< SIFT-moment schemes: what f_z measures (the paper: mean scale)
 };
+
+//! Parses "scale", "log-scale" or "spread" (ScaleMode Mean, LogMean, Spread). \throw siftvs::Exception InvalidArgument.
+ScaleMode parseScaleMode(const std::string &name);
+//! The name of a depth feature ("scale", "log-scale", "spread").
+std::string scaleModeName(ScaleMode mode);
 
 //! Parses "desired", "scale" or "plane" (DepthMode ConstantDesired, ScaleRatio, ScalePlane). \throw siftvs::Exception InvalidArgument.
 DepthMode parseDepthMode(const std::string &name);
@@ -78,7 +84,7 @@ std::string depthModeName(DepthMode mode);
   \brief The controller for a configuration.
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
-  depth mode other than Z* or robust means on a ViSP baseline.
+  depth mode other than Z*, robust means or a depth feature other than the mean scale on a ViSP baseline.
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
 
