@@ -39,10 +39,12 @@ Worker::Worker(const BenchmarkConfig &config) : m_config(config), m_servo(config
     control::ControllerConfig c = config.controller;
     c.method = method;
     if (method.scheme == control::FeatureScheme::Points || method.scheme == control::FeatureScheme::Moments) {
-      // the baselines run as a ViSP user writes them: Z*, no feature gains, plain least squares
+      // the baselines run as a ViSP user writes them: Z*, no feature gains, plain least squares, their own
+      // features
       c.featureGains.clear();
       c.depth = DepthMode::ConstantDesired;
       c.robust = false;
+      c.depthFeature = ScaleMode::Mean;
     }
     c.desiredDepth = m_servo.desiredDepth();
     m_controllers.push_back(control::makeController(c));

@@ -1,7 +1,8 @@
 // A tiny benchmark end to end (3 starts, 2 methods, ideal keypoints on the free camera): the result
 // does not depend on the number of jobs, two shards merged equal one run start by start, a run
 // started again with the same --out skips what is done, an interrupted run records nothing
-// half-done and resumes, and an --out holding another protocol is refused.
+// half-done and resumes, an --out holding another protocol is refused, and the SIFT-moment options
+// leave the baselines alone.
 #include <filesystem>
 #include <fstream>
 
@@ -162,6 +163,20 @@ TEST_F(TinyBenchmark, ShardsOfDifferentSplitsAreNotMerged)
                Exception);
   EXPECT_THROW(mergeBenchmarks({(dir / "half").string(), (dir / "half").string()}, (dir / "bad").string(), "", ""),
                Exception);
+}
+
+TEST_F(TinyBenchmark, SiftMomentOptionsLeaveTheBaselinesAsVispUsersWriteThem)
+{
+  // robust means, depth from scale and the spread depth feature are refused by a baseline controller
+  // (ControllerFactory) and so must be dropped for it, not fail the whole benchmark
+  BenchmarkConfig c = tiny((dir / "options").string());
+  c.starts = 1;
+  c.controller.robust = true;
+  c.controller.depth = DepthMode::ScaleRatio;
+  c.controller.depthFeature = ScaleMode::Spread;
+  const BenchmarkOutcome outcome = runBenchmark(c, interrupt);
+  EXPECT_EQ(outcome.runs, 2u);
+  EXPECT_EQ(readRuns((dir / "options" / "runs.csv").string()).size(), 2u);
 }
 
 TEST_F(TinyBenchmark, AnotherProtocolInTheSameOutIsRefused)
