@@ -54,6 +54,8 @@ run hand_eye_2 "${katana4[@]}" --hand-eye "2 2 1 2 2 1"
 run hand_eye_5 "${katana4[@]}" --hand-eye "5 5 2 3 3 2"
 run objects_free6 --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 --roll-deg 180 \
   --geometry fundamental
+run objects_free6_spread --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
+  --roll-deg 180 --geometry fundamental --depth-feature spread
 run objects_free6_plane --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
   --roll-deg 180 --geometry fundamental --depth plane
 
