@@ -68,15 +68,21 @@ namespace
 
 //! Largest side (px) of a PNG or JPEG texture file accepted; MuJoCo textures are far smaller.
 constexpr std::uint32_t kMaxTextureFileSide = 16384;
+/*!
+  Most pixels accepted (2^26, 67 Mpx: a 201 MB BGR image). fuzz_texture peaked at 2 GB of memory; a
+  159-byte JPEG declaring 16384 x 16384 px, made by hand, made the decoder fill 1.8 GB in 5.8 s.
+*/
+constexpr std::uint64_t kMaxTextureFilePixels = std::uint64_t{1} << 26;
 
-// Throws when a file declares more than kMaxTextureFileSide pixels on a side.
+// Throws when a file declares more than kMaxTextureFileSide pixels on a side or kMaxTextureFilePixels in all.
 void checkDeclaredSize(const std::string &imagePath, std::uint32_t width, std::uint32_t height)
 {
-  if (width > kMaxTextureFileSide || height > kMaxTextureFileSide) {
+  if (width > kMaxTextureFileSide || height > kMaxTextureFileSide ||
+      std::uint64_t{width} * height > kMaxTextureFilePixels) {
     throw Exception(Exception::Code::IoError, "siftvs::sim::replaceTexture: image '" + imagePath + "' declares " +
                                                   std::to_string(width) + " x " + std::to_string(height) +
                                                   " pixels, more than " + std::to_string(kMaxTextureFileSide) +
-                                                  " per side");
+                                                  " per side or " + std::to_string(kMaxTextureFilePixels) + " in all");
   }
 }
 

@@ -153,10 +153,14 @@ TEST(Texture, BadInputsGiveDocumentedErrors)
   const std::string app0("\xff\xd8\xff\xe0\0\x06JFIF", 10);
   const std::string bigJpeg =
       app0 + std::string("\xff\xc0\0\x0b\x08\x9c\x40\x4e\x20\x01\x01\x11\x00", 13); // 20000 x 40000
+  // within the side limit but 2^27 px (8192 wide, 16384 high): a 159-byte JPEG of 16384 x 16384 px made
+  // the decoder fill 1.8 GB
+  const std::string manyPixelsJpeg = app0 + std::string("\xff\xc0\0\x0b\x08\x40\x00\x20\x00\x01\x01\x11\x00", 13);
   const std::string scanFirst = app0 + std::string("\xff\xda\0\x02", 4);
   for (const auto &[name, bytes, reason] :
        {std::tuple{"big.pbm", bigPbm, "not a PNG or JPEG"}, std::tuple{"big.png", bigPng, "30000 x 30000 pixels"},
         std::tuple{"big.jpg", bigJpeg, "20000 x 40000 pixels"},
+        std::tuple{"many.jpg", manyPixelsJpeg, "8192 x 16384 pixels"},
         std::tuple{"scan_first.jpg", scanFirst, "without a valid frame header"},
         std::tuple{"truncated.jpg", app0 + std::string("\xff\xc0\0\x0b\x08\x9c", 6), "truncated JPEG frame header"}}) {
     const fs::path path = tempPath(name);

@@ -30,8 +30,8 @@ void replaceTexture(mjModel &m, int texId, const cv::Mat &image);
 /*!
   \brief Loads a PNG or JPEG file and overwrites 2d texture texId of m with it (see the overload).
   \throws siftvs::Exception IoError if the file is missing, is not PNG or JPEG (by its first bytes),
-  declares more than 16384 px per side (a PNG's IHDR, a JPEG's frame header: checked before decoding,
-  which allocates the declared size), has no JPEG frame header before its data, or cannot be decoded
+  declares more than 16384 px per side or 2^26 px in all (a PNG's IHDR, a JPEG's frame header: checked
+  before decoding, which allocates and may fill the declared size), has no JPEG frame header before its data, or cannot be decoded
 */
 void replaceTexture(mjModel &m, int texId, const std::string &imagePath);
 
