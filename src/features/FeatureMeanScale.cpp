@@ -24,9 +24,9 @@ void drawScale(const vpCameraParameters &cam, const Image &I, double meanScale, 
 // the smallest accepted mean squared distance to the centroid (normalized units squared)
 constexpr double kMinSpreadSquared = 1e-12;
 
-// ln of the rms distance of the points point(i), i < n, to their centroid; throws when they coincide
+// mean squared distance m2 of the points point(i), i < n, to their centroid; throws when they coincide
 template <typename PointOf>
-double logRmsSpread(std::size_t n, PointOf point, Eigen::Vector2d &centroid)
+double meanSquaredSpread(std::size_t n, PointOf point, Eigen::Vector2d &centroid)
 {
   centroid.setZero();
   for (std::size_t i = 0; i < n; ++i) {
@@ -43,7 +43,7 @@ double logRmsSpread(std::size_t n, PointOf point, Eigen::Vector2d &centroid)
                     "FeatureMeanScale: the points coincide (rms distance to their centroid below 1e-6), their spread "
                     "measures no depth");
   }
-  return 0.5 * std::log(m2);
+  return m2;
 }
 
 } // namespace
@@ -79,15 +79,16 @@ void FeatureMeanScale::computeSpread(const AlignedCorrespondences &aligned, doub
 {
   const std::size_t n = aligned.size();
   Eigen::Vector2d centroid;
-  value = logRmsSpread(
+  const double m2 = meanSquaredSpread(
       n, [&aligned](std::size_t i) { return Eigen::Vector2d(aligned.current(i).x, aligned.current(i).y); }, centroid);
+  value = 0.5 * std::log(m2);
   L.setZero();
   for (std::size_t i = 0; i < n; ++i) {
     const SiftPoint &p = aligned.current(i);
     const Eigen::Vector2d offset(p.x - centroid.x(), p.y - centroid.y());
     L += offset.transpose() * pointInteraction(p.x, p.y, aligned.inverseDepth(i));
   }
-  L /= static_cast<double>(n) * std::exp(2.0 * value);
+  L /= static_cast<double>(n) * m2;
 }
 
 
@@ -109,12 +110,12 @@ double FeatureMeanScale::desiredValue(const AlignedCorrespondences &aligned) con
   const std::size_t n = aligned.size();
   if (m_mode == ScaleMode::Spread) {
     Eigen::Vector2d centroid;
-    return logRmsSpread(
-        n,
-        [&aligned](std::size_t i) {
-          return Eigen::Vector2d(aligned.desiredKeypoint(i).x, aligned.desiredKeypoint(i).y);
-        },
-        centroid);
+    return 0.5 * std::log(meanSquaredSpread(
+                     n,
+                     [&aligned](std::size_t i) {
+                       return Eigen::Vector2d(aligned.desiredKeypoint(i).x, aligned.desiredKeypoint(i).y);
+                     },
+                     centroid));
   }
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {

@@ -32,39 +32,25 @@ TEST(MeanScale, AnalyticMatchesFiniteDifferences)
   }
 }
 
-TEST(MeanScale, LogModeMeasuresTheDepthRatioExactly)
+TEST(MeanScale, LogAndSpreadModesMeasureTheDepthRatioExactly)
 {
   SceneOptions options;
   options.count = 40;
   const SyntheticScene scene(options);
   const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
-  FeatureMeanScale s(ScaleMode::LogMean), sStar(ScaleMode::LogMean);
-  // camera 0.05 m closer (dz > 0 along its optical axis), lateral and roll do not matter
-  s.buildFrom(scene.correspondences(displacedPose(cdMo, 0.02, -0.01, 0.05, 0, 0, 0.8), cdMo),
-              PlaneDepth::constant(0.25), sStar);
-  EXPECT_NEAR(s.error(sStar)[0], std::log(0.3 / 0.25), 1e-12);
-  const vpMatrix L = s.interaction();
-  EXPECT_NEAR(L[0][2], 1.0 / 0.25, 1e-12); // 1/Z in log mode
-  EXPECT_NEAR(L[0][0], 0.0, 1e-15);
-  EXPECT_NEAR(L[0][5], 0.0, 1e-15);
-}
-
-TEST(MeanScale, SpreadModeMeasuresTheDepthRatioExactly)
-{
-  SceneOptions options;
-  options.count = 40;
-  const SyntheticScene scene(options);
-  const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
-  FeatureMeanScale s(ScaleMode::Spread), sStar(ScaleMode::Spread);
-  // 0.05 m closer with a lateral shift and a roll: on a parallel plane every distance grows by Z*/Z
-  s.buildFrom(scene.correspondences(displacedPose(cdMo, 0.02, -0.01, 0.05, 0, 0, 0.8), cdMo),
-              PlaneDepth::constant(0.25), sStar);
-  EXPECT_NEAR(s.error(sStar)[0], std::log(0.3 / 0.25), 1e-12);
-  const vpMatrix L = s.interaction();
-  EXPECT_NEAR(L[0][2], 1.0 / 0.25, 1e-12); // 1/Z, like the log mode
-  EXPECT_NEAR(L[0][0], 0.0, 1e-12);        // sum of (p_i - centroid) vanishes: no lateral coupling
-  EXPECT_NEAR(L[0][1], 0.0, 1e-12);
-  EXPECT_NEAR(L[0][5], 0.0, 1e-12); // a roll keeps distances
+  // 0.05 m closer (dz > 0 along the optical axis) with a lateral shift and a roll: on a parallel plane
+  // every scale and every distance between keypoints grows by Z*/Z, whatever the lateral motion and roll
+  const Correspondences c = scene.correspondences(displacedPose(cdMo, 0.02, -0.01, 0.05, 0, 0, 0.8), cdMo);
+  for (ScaleMode mode : {ScaleMode::LogMean, ScaleMode::Spread}) {
+    FeatureMeanScale s(mode), sStar(mode);
+    s.buildFrom(c, PlaneDepth::constant(0.25), sStar);
+    EXPECT_NEAR(s.error(sStar)[0], std::log(0.3 / 0.25), 1e-12) << static_cast<int>(mode);
+    const vpMatrix L = s.interaction();
+    EXPECT_NEAR(L[0][2], 1.0 / 0.25, 1e-12); // 1/Z
+    EXPECT_NEAR(L[0][0], 0.0, 1e-12);        // spread: the offsets to the centroid sum to zero
+    EXPECT_NEAR(L[0][1], 0.0, 1e-12);
+    EXPECT_NEAR(L[0][5], 0.0, 1e-12); // a roll keeps scales and distances
+  }
 }
 
 TEST(MeanScale, SpreadModeRefusesCoincidentPoints)
@@ -96,14 +82,20 @@ TEST(MeanScale, DesiredSideGivesTheInteractionAtTheDesiredPose)
   options.count = 40;
   const SyntheticScene scene(options);
   const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
-  FeatureMeanScale s, sStar;
-  sStar.setDesiredDepth(PlaneDepth::constant(0.3));
-  s.buildFrom(scene.correspondences(displacedPose(cdMo, 0, 0, 0.1, 0, 0, 0), cdMo), PlaneDepth::constant(0.2), sStar);
-  FeatureMeanScale atDesired, atDesiredStar;
-  atDesired.buildFrom(scene.correspondences(cdMo, cdMo), PlaneDepth::constant(0.3), atDesiredStar);
-  EXPECT_TRUE(sStar.isDesired());
-  EXPECT_NEAR(sStar.interaction()[0][2], atDesired.interaction()[0][2], 1e-12);
-  EXPECT_GT(s.interaction()[0][2], 2.0 * sStar.interaction()[0][2]); // closer: sigma/Z grows like 1/Z^2
+  for (ScaleMode mode : {ScaleMode::Mean, ScaleMode::LogMean, ScaleMode::Spread}) {
+    FeatureMeanScale s(mode), sStar(mode);
+    sStar.setDesiredDepth(PlaneDepth::constant(0.3));
+    s.buildFrom(scene.correspondences(displacedPose(cdMo, 0.01, 0, 0.1, 0, 0, 0.3), cdMo), PlaneDepth::constant(0.2),
+                sStar);
+    FeatureMeanScale atDesired(mode), atDesiredStar(mode);
+    atDesired.buildFrom(scene.correspondences(cdMo, cdMo), PlaneDepth::constant(0.3), atDesiredStar);
+    EXPECT_TRUE(sStar.isDesired());
+    for (unsigned int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(sStar.interaction()[0][j], atDesired.interaction()[0][j], 1e-12) << static_cast<int>(mode) << j;
+    }
+    // closer: the mean scale's sigma/Z grows like 1/Z^2, the log and spread rows' 1/Z like 1/Z
+    EXPECT_GT(s.interaction()[0][2], (mode == ScaleMode::Mean ? 2.0 : 1.4) * sStar.interaction()[0][2]);
+  }
 }
 
 } // namespace
