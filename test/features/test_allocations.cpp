@@ -135,17 +135,19 @@ TEST(Allocations, WarmIterationsAllocateNothing)
   EXPECT_EQ(allocationsOf([&] { aligned.build(small, PlaneDepth::constant(0.3)); }), 0);
   FeatureWeightedCentroid c(Weighting::Decoupled6Dof), cStar(Weighting::Decoupled6Dof);
   FeatureLineDistortion d, dStar;
-  FeatureMeanScale z, zStar;
+  FeatureMeanScale z, zStar, spread(ScaleMode::Spread), spreadStar(ScaleMode::Spread);
   FeatureMeanOrientation g, gStar;
   for (int k = 0; k < 2; ++k) {
     c.buildFrom(aligned, cStar);
     d.buildFrom(aligned, dStar);
     z.buildFrom(aligned, zStar);
+    spread.buildFrom(aligned, spreadStar);
     g.buildFrom(aligned, gStar);
   }
   EXPECT_EQ(allocationsOf([&] { c.buildFrom(aligned, cStar); }), 0);
   EXPECT_EQ(allocationsOf([&] { d.buildFrom(aligned, dStar); }), 0);
   EXPECT_EQ(allocationsOf([&] { z.buildFrom(aligned, zStar); }), 0);
+  EXPECT_EQ(allocationsOf([&] { spread.buildFrom(aligned, spreadStar); }), 0);
   EXPECT_EQ(allocationsOf([&] { g.buildFrom(aligned, gStar); }), 0);
   // the counter works: a vector allocates, and so does a ViSP vector (malloc)
   EXPECT_GT(allocationsOf([] { std::vector<int> v(10); }), 0);
