@@ -5,7 +5,9 @@
 #     full and one-to-one controllers, and the ViSP point and moment baselines;
 #   - 6DOF free camera from (30, -20, 30 mm; 8, -8, 30 deg): the same schemes and controllers;
 #   - Figure 2: centroid u-component against the lateral error;
-# and writes per-run logs and figures, the paper's figures side by side and results.md.
+# and writes per-run logs and figures, the paper's figures side by side and results.md. The SIFT-moment
+# runs use the paper's own depth feature, the mean SIFT scale (--depth-feature scale; the library's
+# default is the keypoints' spread), with the library's default matching (refined correspondences).
 # Usage: scripts/run_experiments.sh [OUT_DIR]   (default: results). Extra arguments for every
 # siftvs_servo run can be given in SIFTVS_SERVO_ARGS (e.g. "--width 320 --height 240").
 set -euo pipefail
@@ -47,11 +49,11 @@ for scheme in coupled decoupled; do
     video=()
     [[ $scheme == decoupled && $controller == one-to-one ]] && video=(--video)
     run "katana4_${scheme}_${controller}" --scene katana --dof 4 --scheme "$scheme" --controller "$controller" \
-      --initial "$start4" "${video[@]}"
+      --depth-feature scale --initial "$start4" "${video[@]}"
     video=()
     [[ $scheme == decoupled && $controller == full ]] && video=(--video)
     run "free6_${scheme}_${controller}" --scene free --dof 6 --scheme "$scheme" --controller "$controller" \
-      --initial "$start6" "${video[@]}"
+      --depth-feature scale --initial "$start6" "${video[@]}"
   done
 done
 for scheme in points moments; do
@@ -65,7 +67,8 @@ for scheme in coupled decoupled; do
   echo "== slow depth: $scheme"
   code=0
   "$servo" --width 640 --height 480 --max-iterations 150 --reference "-100 -40 0 0 0 0" --scene katana --dof 4 \
-    --scheme "$scheme" --controller one-to-one --initial "$start4" --feature-gains "1 1 0.333 1" "${extra[@]}" \
+    --scheme "$scheme" --controller one-to-one --depth-feature scale --initial "$start4" --feature-gains "1 1 0.333 1" \
+    "${extra[@]}" \
     --out "$out/slow_z/katana4_${scheme}_one-to-one" || code=$?
   ((code <= 1)) || exit "$code"
 done

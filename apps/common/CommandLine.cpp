@@ -31,8 +31,8 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config, Defe
                  "ratios) or plane (a plane fitted to them)")
       ->check(CLI::IsMember({"desired", "scale", "plane"}));
   app.add_option("--depth-feature", deferred.depthFeature,
-                 "SIFT-moment schemes' depth feature: scale (the paper's mean SIFT scale), log-scale (mean log scale) "
-                 "or spread (log rms distance of the keypoints to their centroid)")
+                 "SIFT-moment schemes' depth feature: spread (the default: log rms distance of the keypoints to their "
+                 "centroid), scale (the paper's mean SIFT scale) or log-scale (mean log scale)")
       ->check(CLI::IsMember({"scale", "log-scale", "spread"}));
   app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));
   app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
@@ -81,9 +81,9 @@ void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec)
                                                           {"usac-accurate", perception::Estimator::UsacAccurate},
                                                           {"ransac", perception::Estimator::Ransac}}));
   app.add_flag("!--no-tracking", spec.match.tracking.enabled, "match every frame in full (no guided matching)");
-  app.add_flag("--refine", spec.match.refine.enabled,
-               "refine every verified correspondence by aligning the reference keypoint's patch into the current "
-               "image (affine, gain and bias)");
+  app.add_flag("!--no-refine", spec.match.refine.enabled,
+               "keep SIFT's own positions (by default every verified correspondence is refined by aligning the "
+               "reference keypoint's patch into the current image: affine, gain and bias)");
 }
 
 

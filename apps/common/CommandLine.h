@@ -21,7 +21,7 @@ struct DeferredOptions
   double settleMm = 0.1;                    //!< --settle-mm
   double settleDeg = 0.1;                   //!< --settle-deg
   std::string depth = "desired";            //!< --depth
-  std::string depthFeature = "scale";       //!< --depth-feature
+  std::string depthFeature = "spread";      //!< --depth-feature
   double intrinsicsErrorPct = 0.0;          //!< --intrinsics-error
   double depthErrorPct = 0.0;               //!< --depth-error
   std::string handEye = "0 0 0 0 0 0";      //!< --hand-eye
@@ -40,7 +40,7 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config, Defe
 //! --max-iterations, --period, --settle-mm, --settle-deg (into \p deferred).
 void addLoopOptions(CLI::App &app, control::LoopOptions &options, DeferredOptions &deferred);
 //! --octave-layers, --max-features, --downscale, --min-matches, --geometry, --full-matcher, --estimator,
-//! --no-tracking, --refine.
+//! --no-tracking, --no-refine.
 void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec);
 //! Parses and converts the deferred options. \throw siftvs::Exception InvalidArgument.
 void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoSpec &spec, control::LoopOptions &loop,

@@ -48,7 +48,7 @@ Worker::Worker(const BenchmarkConfig &config) : m_config(config), m_servo(config
       c.featureGains.clear();
       c.depth = DepthMode::ConstantDesired;
       c.robust = false;
-      c.depthFeature = ScaleMode::Mean;
+      c.depthFeature = control::ControllerConfig().depthFeature;
     }
     c.desiredDepth = m_servo.desiredDepth();
     m_controllers.push_back(control::makeController(c));

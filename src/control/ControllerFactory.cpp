@@ -205,10 +205,10 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     break;
   }
   if (config.method.oneToOne || !config.featureGains.empty() || config.depth != DepthMode::ConstantDesired ||
-      config.robust || config.depthFeature != ScaleMode::Mean) {
+      config.robust || config.depthFeature != ControllerConfig().depthFeature) {
     throw Exception(Exception::Code::InvalidArgument, "the one-to-one controller, feature gains, depth from scale, "
-                                                      "robust means and the depth feature apply to the SIFT-moment "
-                                                      "schemes (decoupled, coupled) only");
+                                                      "robust means and a depth feature other than the default apply "
+                                                      "to the SIFT-moment schemes (decoupled, coupled) only");
   }
   const BaselineSettings settings{config.dof, config.gain, config.desiredDepth, config.maxLinear, config.maxAngular};
   if (config.method.scheme == FeatureScheme::Points) {

@@ -41,12 +41,13 @@ void copyStats(const perception::MatchStats &m, control::ObservationStats &s)
 {
   s.keypoints = m.keypoints;
   s.matches = m.tracked ? m.trackedMatches : m.mutualMatches;
-  s.inliers = m.inliers;
+  // what is returned: the refined matches when the refinement ran and did not fall back
+  s.inliers = m.refined > 0 && !m.refineFallback ? m.refined : m.inliers;
   s.tracked = m.tracked;
   s.note = noteOf(m.fallback);
   s.times.extract = m.extractMs;
   s.times.match = m.matchMs;
-  s.times.verify = m.verifyMs;
+  s.times.verify = m.verifyMs + m.refineMs; // both post-process the matches
 }
 
 } // namespace

@@ -103,7 +103,8 @@ TEST(ControllerFactory, RejectsUnsupportedCombinations)
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config = ControllerConfig{};
   config.method = Method::parse("points");
-  config.depthFeature = ScaleMode::Spread; // point IBVS has no f_z
+  EXPECT_NE(makeController(config), nullptr) << "the default depth feature is no request";
+  config.depthFeature = ScaleMode::Mean; // point IBVS has no f_z
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config.method = Method::parse("decoupled:full");
   EXPECT_NE(makeController(config), nullptr);
@@ -115,6 +116,7 @@ TEST(ControllerFactory, DepthFeatureNamesRoundTrip)
     EXPECT_EQ(parseScaleMode(scaleModeName(mode)), mode);
   }
   EXPECT_EQ(scaleModeName(ScaleMode::Mean), "scale");
+  EXPECT_EQ(ControllerConfig().depthFeature, ScaleMode::Spread) << "the default since the look-at study";
   EXPECT_EQ(codeOf([] { parseScaleMode("area"); }), Exception::Code::InvalidArgument);
 }
 

@@ -1,7 +1,6 @@
 // PatchRefiner: photometric alignment of reference patches into warped, re-lit and noisy current images; its
 // guesses and conventions, its rejections and options, and the refinement inside SiftMatcher.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -19,6 +18,7 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "SyntheticImages.h"
+#include "UnrefinedMatching.h"
 
 namespace
 {
@@ -65,7 +65,7 @@ constexpr double kMaxMatcherMedianPx = 0.05; // refined correspondences through 
 constexpr double kMaxRefinedMedianRatio = 0.3;
 constexpr double kMaxRefinedMeanOffsetPx = 0.03;
 constexpr std::size_t kMinRefinedNoisy = 25;
-constexpr double kCostBoundMs = 60.0; // 700 patches at 640×480; measured 7.7–8.4 ms, generous for loaded machines
+constexpr double kMaxMeanIterations = 5.0; // Gauss–Newton iterations per patch from 0.2 px guesses; measured 3.38
 
 // makeTexture() blurred once more (σ = 1 px), so that its resampled copies are nearly free of resampling error
 cv::Mat smoothTexture(const cv::Size &size, std::uint64_t seed)
@@ -728,18 +728,19 @@ TEST(PatchRefinerOptions, BadValuesAreRefusedNamingTheField)
   expectRefused([](RefineOptions &r) { r.minGradient = -0.1; }, "minGradient");
   expectRefused([](RefineOptions &r) { r.maxPositionSigmaPx = 0.0; }, "maxPositionSigmaPx");
   EXPECT_NO_THROW(validate(MatchOptions()));
-  EXPECT_FALSE(MatchOptions().refine.enabled);
+  EXPECT_TRUE(MatchOptions().refine.enabled) << "the default since the look-at study (docs/perception.md)";
 }
 
 // --- through SiftMatcher ---------------------------------------------------------------------------
 
-// matcher options with the refinement on
+// matcher options with the refinement on (the default, spelled out)
 MatchOptions refining()
 {
   MatchOptions mo;
   mo.refine.enabled = true;
   return mo;
 }
+
 
 // median transfer errors |H·x_ref − current| of SIFT's own detections and of the refined points on one pair
 struct MatcherRun
@@ -753,7 +754,7 @@ struct MatcherRun
 MatcherRun runBoth(const WarpedPair &pair, const cv::Size &size, const char *name)
 {
   const vpCameraParameters cam = cameraFor(size);
-  SiftMatcher plain(cam);
+  SiftMatcher plain(cam, SiftOptions(), unrefinedMatching());
   plain.setReference(pair.reference);
   SiftMatcher matcher(cam, SiftOptions(), refining());
   matcher.setReference(pair.reference);
@@ -840,7 +841,7 @@ TEST(PatchRefinerMatcher, RelitNoisyImage)
     }
     return sum * (1.0 / static_cast<double>(c.size()));
   };
-  SiftMatcher plain(cam);
+  SiftMatcher plain(cam, SiftOptions(), unrefinedMatching());
   plain.setReference(pair.reference);
   const Correspondences cs = plain.match(cur);
   SiftMatcher matcher(cam, SiftOptions(), refining());
@@ -869,7 +870,7 @@ TEST(PatchRefinerMatcher, TooFewRefinedFallsBackToTheDetections)
 {
   const WarpedPair pair = makePair(kImage, rotationZoom(kImage, 15.0, 1.1));
   const vpCameraParameters cam = cameraFor(kImage);
-  SiftMatcher plain(cam);
+  SiftMatcher plain(cam, SiftOptions(), unrefinedMatching());
   plain.setReference(pair.reference);
   const Correspondences expected = plain.match(pair.current);
   MatchOptions mo = refining();
@@ -890,25 +891,31 @@ TEST(PatchRefinerMatcher, TooFewRefinedFallsBackToTheDetections)
 }
 
 // refinement off (the default): the stats say so
-TEST(PatchRefinerMatcher, OffByDefault)
+TEST(PatchRefinerMatcher, OnByDefaultAndOffOnRequest)
 {
   const WarpedPair pair = makePair(kImage, rotationZoom(kImage, 15.0, 1.1));
-  SiftMatcher matcher(cameraFor(kImage));
-  matcher.setReference(pair.reference);
-  matcher.match(pair.current);
-  const MatchStats &s = matcher.lastStats();
+  SiftMatcher byDefault(cameraFor(kImage));
+  byDefault.setReference(pair.reference);
+  const Correspondences refined = byDefault.match(pair.current);
+  EXPECT_EQ(byDefault.lastStats().refined, refined.size());
+  EXPECT_EQ(byDefault.lastRefinedPatches().size(), refined.size());
+
+  SiftMatcher off(cameraFor(kImage), SiftOptions(), unrefinedMatching());
+  off.setReference(pair.reference);
+  off.match(pair.current);
+  const MatchStats &s = off.lastStats();
   EXPECT_EQ(s.refined, 0U);
   EXPECT_EQ(s.refineRejected, 0U);
   EXPECT_FALSE(s.refineFallback);
   EXPECT_EQ(s.refineMs, 0.0);
-  EXPECT_TRUE(matcher.lastRefinedPatches().empty());
+  EXPECT_TRUE(off.lastRefinedPatches().empty());
 }
 
 // --- cost ------------------------------------------------------------------------------------------
 
-// setCurrent + 700 patches of a 640×480 pair, from guesses ~0.2 px off as a verified homography gives (reported;
-// bounded loosely, the machine may be loaded)
-TEST(PatchRefinerCost, SevenHundredPatchesAt640x480)
+// 700 patches of a 640×480 pair from guesses ~0.2 px off, as a verified homography gives: the work per patch
+// (Gauss–Newton iterations) stays small. Its time is bench_perception's (lever 15), not a unit test's.
+TEST(PatchRefinerCost, SevenHundredPatchesAt640x480ConvergeInAFewIterations)
 {
   const cv::Mat ref = makeTexture(kLargeImage, 31);
   const cv::Matx23d M = affineAbout(kLargeImage, 5.0, 1.03, 0.0, cv::Point2d(2.0, 1.0));
@@ -916,32 +923,19 @@ TEST(PatchRefinerCost, SevenHundredPatchesAt640x480)
   std::vector<cv::Point2d> pts = pointsInside(siftKeypoints(ref), M, kLargeImage, 20.0);
   ASSERT_GE(pts.size(), 700U);
   pts.resize(700);
-  std::vector<PatchGuess> guesses;
   cv::RNG rng(5);
-  for (const cv::Point2d &xr : pts) {
-    guesses.push_back(offGuess(M, xr, 0.2, 1.005, 0.3, rng));
-  }
   PatchRefiner refiner;
   refiner.setReference(ref);
-  double best = 1e9;
+  refiner.setCurrent(cur);
   std::size_t refined = 0;
   double iterations = 0.0;
   RefinedPatch out;
-  for (int rep = 0; rep < 5; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    refiner.setCurrent(cur);
-    refined = 0;
-    iterations = 0.0;
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      refined += refiner.refine(pts[k], guesses[k], out) ? 1 : 0;
-      iterations += out.iterations;
-    }
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  for (const cv::Point2d &xr : pts) {
+    refined += refiner.refine(xr, offGuess(M, xr, 0.2, 1.005, 0.3, rng), out) ? 1 : 0;
+    iterations += out.iterations;
   }
-  std::cout << "cost: setCurrent + 700 patches " << best << " ms (best of 5), " << refined << " refined, "
-            << iterations / 700.0 << " iterations per patch\n";
   EXPECT_GT(refined, 500U);
-  EXPECT_LT(best, kCostBoundMs);
+  EXPECT_LT(iterations / static_cast<double>(pts.size()), kMaxMeanIterations);
 }
 
 } // namespace

@@ -22,6 +22,7 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "SyntheticImages.h"
+#include "UnrefinedMatching.h"
 
 namespace
 {
@@ -488,7 +489,7 @@ TEST(PerceptionGeometricVerifier, ExactCopyThroughSiftMatcherLosesNoMatch)
     first.setReference(image);
     for (const Geometry g : {Geometry::None, Geometry::Homography, Geometry::Fundamental}) {
       for (const Estimator e : kEstimators) {
-        MatchOptions mo;
+        MatchOptions mo = siftvs::perception::test::unrefinedMatching();
         mo.geometry = g;
         mo.estimator = e;
         SiftMatcher matcher(first.reference(), mo);
@@ -518,7 +519,7 @@ TEST(PerceptionGeometricVerifier, NoisyCopyThroughSiftMatcherKeepsEveryCorrectMa
     noisy += noise;
     noisy.convertTo(noisy, CV_8U);
 
-    MatchOptions none;
+    MatchOptions none = siftvs::perception::test::unrefinedMatching();
     none.geometry = Geometry::None;
     SiftMatcher unverified(siftvs::perception::test::cameraFor(size), SiftOptions(), none);
     unverified.setReference(image);
@@ -529,7 +530,7 @@ TEST(PerceptionGeometricVerifier, NoisyCopyThroughSiftMatcherKeepsEveryCorrectMa
     EXPECT_GT(correct.size(), all * 99 / 100) << "seed " << seed;
     for (const Geometry g : {Geometry::Homography, Geometry::Fundamental}) {
       for (const Estimator e : kEstimators) {
-        MatchOptions mo;
+        MatchOptions mo = siftvs::perception::test::unrefinedMatching();
         mo.geometry = g;
         mo.estimator = e;
         SiftMatcher matcher(unverified.reference(), mo);
@@ -572,7 +573,7 @@ TEST(PerceptionGeometricVerifier, TooFewAndNone)
   EXPECT_TRUE(matches.empty());
   EXPECT_TRUE(model.empty());
 
-  MatchOptions none;
+  MatchOptions none = siftvs::perception::test::unrefinedMatching();
   none.geometry = Geometry::None;
   matches = {{0, 0}, {1, 1}, {2, 2}};
   GeometricVerifier{none}.verify(kps, kps, matches, model);

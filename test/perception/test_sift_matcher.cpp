@@ -14,6 +14,7 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "SyntheticImages.h"
+#include "UnrefinedMatching.h"
 
 namespace
 {
@@ -235,7 +236,7 @@ cv::Point2d halfTurnMeanError(const cv::Size &size, double downscale, bool corre
   SiftOptions so;
   so.downscale = downscale;
   so.correctUpsamplingOffset = correct;
-  SiftMatcher matcher(cam, so);
+  SiftMatcher matcher(cam, so, unrefinedMatching()); // SIFT's own positions: the refinement has no such bias
   matcher.setReference(ref);
   const Correspondences c = matcher.match(cur);
   EXPECT_GE(c.size(), kMinCorrespondences);
@@ -538,7 +539,11 @@ TEST(SiftMatcherApi, AccessorsDescribeTheLastMatch)
   EXPECT_LE(s.ratioMatches, s.rawMatches);
   EXPECT_LE(s.mutualMatches, s.ratioMatches);
   EXPECT_LE(s.inliers, s.mutualMatches);
-  EXPECT_EQ(s.inliers, out.size());
+  // the default refines the verified matches and returns the refined ones
+  ASSERT_FALSE(s.refineFallback);
+  EXPECT_EQ(s.refined + s.refineRejected, s.inliers);
+  EXPECT_EQ(s.refined, out.size());
+  EXPECT_GT(s.refined, s.inliers * 3 / 4);
   EXPECT_GT(s.extractMs, 0.0);
   EXPECT_GT(s.matchMs, 0.0);
   EXPECT_GT(s.verifyMs, 0.0);

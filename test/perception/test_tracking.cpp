@@ -15,6 +15,7 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "SyntheticImages.h"
+#include "UnrefinedMatching.h"
 
 namespace
 {
@@ -59,7 +60,7 @@ std::vector<cv::Matx33d> driftingWarps(int frames)
 // full matching only, for comparisons
 MatchOptions noTracking()
 {
-  MatchOptions mo;
+  MatchOptions mo = unrefinedMatching();
   mo.tracking.enabled = false;
   return mo;
 }
@@ -104,7 +105,7 @@ TEST(SiftMatcherTracking, TrackedFramesMatchLikeFullMatching)
   const WarpedSequence seq = makeSequence(kImage, convergingWarps(12));
   const vpCameraParameters cam = cameraFor(kImage);
   const std::shared_ptr<const Reference> ref = Reference::create(seq.reference, cam);
-  SiftMatcher tracker(ref);
+  SiftMatcher tracker(ref, unrefinedMatching());
   SiftMatcher full(ref, noTracking());
   int trackedFrames = 0;
   for (std::size_t k = 0; k < seq.frames.size(); ++k) {
@@ -172,7 +173,7 @@ TEST(SiftMatcherTracking, JumpOf40PxFallsBackToFullMatching)
   const WarpedSequence seq = makeSequence(kImage, Hs);
   const vpCameraParameters cam = cameraFor(kImage);
   const std::shared_ptr<const Reference> ref = Reference::create(seq.reference, cam);
-  SiftMatcher tracker(ref);
+  SiftMatcher tracker(ref, unrefinedMatching());
   SiftMatcher full(ref, noTracking());
   const std::size_t jump = 6;
   for (std::size_t k = 0; k < seq.frames.size(); ++k) {
@@ -210,7 +211,7 @@ TEST(SiftMatcherTracking, SuddenHalfOcclusionFallsBackToFullMatching)
   const WarpedSequence seq = makeSequence(kImage, Hs);
   const vpCameraParameters cam = cameraFor(kImage);
   const std::shared_ptr<const Reference> ref = Reference::create(seq.reference, cam);
-  SiftMatcher tracker(ref);
+  SiftMatcher tracker(ref, unrefinedMatching());
   for (std::size_t k = 0; k < seq.frames.size(); ++k) {
     tracker.match(seq.frames[k]);
     report("before occlusion", k, tracker.lastStats());
@@ -245,7 +246,7 @@ TEST(SiftMatcherTracking, NewTextureFallsBackAndFails)
 {
   const WarpedSequence seq = makeSequence(kImage, driftingWarps(4));
   const vpCameraParameters cam = cameraFor(kImage);
-  SiftMatcher tracker(cam);
+  SiftMatcher tracker(cam, SiftOptions(), unrefinedMatching());
   tracker.setReference(seq.reference);
   for (const cv::Mat &frame : seq.frames) {
     tracker.match(frame);
@@ -290,7 +291,7 @@ TEST(SiftMatcherTracking, DisabledWithoutHomographyOrWhenOff)
   const WarpedSequence seq = makeSequence(size, {H, translation(1.0, 0.0) * H});
   const vpCameraParameters cam = cameraFor(size);
   for (const Geometry g : {Geometry::Fundamental, Geometry::None}) {
-    MatchOptions mo;
+    MatchOptions mo = unrefinedMatching();
     mo.geometry = g;
     SiftMatcher m(cam, SiftOptions(), mo);
     m.setReference(seq.reference);
@@ -312,7 +313,7 @@ TEST(SiftMatcherTracking, ResetAndNewReferenceForgetThePrediction)
 {
   const WarpedSequence seq = makeSequence(cv::Size(320, 240), driftingWarps(3));
   const vpCameraParameters cam = cameraFor(cv::Size(320, 240));
-  SiftMatcher m(cam);
+  SiftMatcher m(cam, SiftOptions(), unrefinedMatching());
   m.setReference(seq.reference);
   m.match(seq.frames[0]);
   m.match(seq.frames[1]);

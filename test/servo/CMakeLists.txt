@@ -36,4 +36,4 @@ servo_cli_test(feature_gains_count 2 "one gain per feature row" ${servo} --scene
 servo_cli_test(bad_depth_feature 2 "depth-feature" ${servo} --scene free --dof 4 --scheme decoupled
   --depth-feature area --initial "0 0 0 0 0 0" --out ${out} --no-plots)
 servo_cli_test(depth_feature_baseline 2 "depth feature" ${servo} --scene free --dof 4 --scheme points
-  --depth-feature spread --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+  --depth-feature scale --initial "0 0 0 0 0 0" --out ${out} --no-plots)

@@ -66,8 +66,13 @@ struct ControllerConfig
   double maxAngular = 1.0;          //!< twist limit, rad/s
   std::vector<double> featureGains; //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
   DepthMode depth = DepthMode::ConstantDesired; //!< depth model of the SIFT-moment schemes (the baselines use Z*)
-  bool robust = false;                      //!< SIFT-moment schemes: trimmed means (MomentServo::setOutlierRejection)
-  ScaleMode depthFeature = ScaleMode::Mean; //!< SIFT-moment schemes: what f_z measures (the paper: mean scale)
+  bool robust = false; //!< SIFT-moment schemes: trimmed means (MomentServo::setOutlierRejection)
+  /*!
+    SIFT-moment schemes: what f_z measures. The default is the keypoints' spread about their centroid, which
+    does not move with SIFT's per-keypoint scale errors (docs/features.md, "Depth from positions"); the paper's
+    own feature is ScaleMode::Mean.
+  */
+  ScaleMode depthFeature = ScaleMode::Spread;
 };
 
 //! Parses "scale", "log-scale" or "spread" (ScaleMode Mean, LogMean, Spread). \throw siftvs::Exception InvalidArgument.

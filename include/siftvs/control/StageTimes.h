@@ -18,7 +18,7 @@ struct StageTimes
   double render = 0.0;   //!< producing the camera image (simulator), ms
   double extract = 0.0;  //!< image conversion and keypoint extraction, ms
   double match = 0.0;    //!< descriptor matching, ms
-  double verify = 0.0;   //!< geometric verification, ms
+  double verify = 0.0;   //!< geometric verification, then the correspondences' refinement when it runs, ms
   double features = 0.0; //!< visual features and interaction matrix, ms
   double control = 0.0;  //!< control law and robot command, ms
 };

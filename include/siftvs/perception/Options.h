@@ -159,7 +159,9 @@ struct TrackingOptions
 */
 struct RefineOptions
 {
-  bool enabled = false; //!< refine the verified matches in SiftMatcher::match()
+  //! Refine the verified matches in SiftMatcher::match() (on by default: docs/perception.md, "Photometric
+  //! refinement of the correspondences", has what it does to each method and what it costs).
+  bool enabled = true;
   /*!
     Patch half side h in reference pixels, in [1, 32]: the patch is the (2h + 1)² reference pixels around the
     keypoint. Cost and noise averaging grow as (2h + 1)².

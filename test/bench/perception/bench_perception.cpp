@@ -364,7 +364,17 @@ struct Lever
   MatchOptions match;
 };
 
-// the levers, cumulative from the previous default to the new one, then variations of the new default
+// the matching options before the photometric refinement became the default: levers 0–14 are measured
+// without it, so that their table stays comparable with the naive pipeline's correspondences
+MatchOptions unrefined()
+{
+  MatchOptions mo;
+  mo.refine.enabled = false;
+  return mo;
+}
+
+// the levers, cumulative from the first default to the unrefined one (#6), variations of #6, then the
+// default (#15: #6 with the refinement)
 std::vector<Lever> levers()
 {
   SiftOptions previous;
@@ -372,7 +382,7 @@ std::vector<Lever> levers()
   previous.maxFeatures = 0;
   SiftOptions half = previous;
   half.downscale = 0.5;
-  MatchOptions old;
+  MatchOptions old = unrefined();
   old.fullMatcher = FullMatcher::Exhaustive;
   old.estimator = Estimator::Ransac;
   old.tracking.enabled = false;
@@ -385,18 +395,18 @@ std::vector<Lever> levers()
   MatchOptions usac = kd;
   usac.estimator = Estimator::UsacFast;
   v.push_back({"3 + USAC verification", half, usac});
-  v.push_back({"4 + tracking (guided matching)", half, MatchOptions()});
+  v.push_back({"4 + tracking (guided matching)", half, unrefined()});
   SiftOptions budget = half;
   budget.maxFeatures = 1000;
-  v.push_back({"5 + maxFeatures 1000", budget, MatchOptions()});
-  v.push_back({"6 + downscale 0.6 = new default", SiftOptions(), MatchOptions()});
-  MatchOptions ransac;
+  v.push_back({"5 + maxFeatures 1000", budget, unrefined()});
+  v.push_back({"6 + downscale 0.6 = the default without refinement", SiftOptions(), unrefined()});
+  MatchOptions ransac = unrefined();
   ransac.estimator = Estimator::Ransac;
   v.push_back({"7 default with RANSAC", SiftOptions(), ransac});
-  MatchOptions lastModel;
+  MatchOptions lastModel = unrefined();
   lastModel.tracking.constantVelocity = false;
   v.push_back({"8 default, prediction = last model", SiftOptions(), lastModel});
-  MatchOptions exhaustive;
+  MatchOptions exhaustive = unrefined();
   exhaustive.fullMatcher = FullMatcher::Exhaustive;
   v.push_back({"9 default with exhaustive full matching", SiftOptions(), exhaustive});
   for (const double ds : {0.7, 0.8, 1.0}) {
@@ -405,18 +415,16 @@ std::vector<Lever> levers()
     v.push_back({ds == 0.7   ? "10 default at downscale 0.7"
                  : ds == 0.8 ? "11 default at downscale 0.8"
                              : "12 default at downscale 1",
-                 scaled, MatchOptions()});
+                 scaled, unrefined()});
   }
   SiftOptions contrast = half;
   contrast.contrastThreshold = 0.08;
-  v.push_back({"13 lever 4 + contrastThreshold 0.08 (instead of the budget)", contrast, MatchOptions()});
+  v.push_back({"13 lever 4 + contrastThreshold 0.08 (instead of the budget)", contrast, unrefined()});
   SiftOptions layers = half;
   layers.octaveLayers = 2;
-  v.push_back({"14 lever 4 + octaveLayers 2 (instead of the budget)", layers, MatchOptions()});
-  MatchOptions refine;
-  refine.refine.enabled = true;
-  v.push_back(
-      {"15 default + photometric refinement (cost; its error counters read SIFT's keypoints)", SiftOptions(), refine});
+  v.push_back({"14 lever 4 + octaveLayers 2 (instead of the budget)", layers, unrefined()});
+  v.push_back({"15 lever 6 + photometric refinement = the default (cost; its error counters read SIFT's keypoints)",
+               SiftOptions(), MatchOptions()});
   return v;
 }
 
