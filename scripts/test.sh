@@ -1,12 +1,23 @@
 #!/usr/bin/env bash
-# The test command: installs missing Debian packages, builds with the `ci` preset (warnings as
+# The test command. Installs missing Debian packages, builds with the `ci` preset (warnings as
 # errors), installs the package, builds and runs the examples as external projects against it
-# (find_package(siftvs)), runs the whole ctest suite, then the sanitizer suite (`debug` preset:
+# (find_package(siftvs)) and runs the whole ctest suite.
+# With --all (what CI runs, .ci/run) it then runs the sanitizer suite (`debug` preset:
 # AddressSanitizer and UBSan, a report fails its test) and every fuzz target for
 # SIFTVS_FUZZ_SECONDS (default 30) seconds.
+# Usage: scripts/test.sh [--all]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+all=false
+case "${1:-}" in
+"") ;;
+--all) all=true ;;
+*)
+  echo "usage: scripts/test.sh [--all]   (unknown argument '$1')" >&2
+  exit 2
+  ;;
+esac
 
 scripts/install-deps.sh
 
@@ -23,6 +34,7 @@ for example in servo_with_vpservo compare_with_point_ibvs; do
 done
 
 ctest --preset ci
+$all || exit 0
 
 cmake --preset debug
 cmake --build --preset debug

@@ -32,7 +32,9 @@ int main()
   // the features: each current feature is paired with its desired counterpart
   siftvs::FeatureWeightedCentroid centroid(siftvs::Weighting::Decoupled6Dof),
       centroidStar(siftvs::Weighting::Decoupled6Dof);
-  siftvs::FeatureMeanScale scale, scaleStar;
+  // depth from the keypoints' spread about their centroid, the default of siftvs::control::makeController: on
+  // real images it does not carry SIFT's per-keypoint scale errors (the paper's mean scale: ScaleMode::Mean)
+  siftvs::FeatureMeanScale scale(siftvs::ScaleMode::Spread), scaleStar(siftvs::ScaleMode::Spread);
   siftvs::FeatureLineDistortion distortion, distortionStar;
   siftvs::FeatureMeanOrientation orientation, orientationStar;
   const siftvs::PlaneDepth depth = siftvs::PlaneDepth::constant(Zstar); // constant Z*, the usual IBVS choice

@@ -34,3 +34,11 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(scripts.robustness_table PROPERTIES
     ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()
+
+# scripts/test.sh refuses an argument it does not know before installing or building anything
+find_program(SIFTVS_BASH NAMES bash)
+if(SIFTVS_BASH)
+  add_test(NAME scripts.test_sh_unknown_argument COMMAND ${SIFTVS_BASH} ${PROJECT_SOURCE_DIR}/scripts/test.sh --bogus)
+  set_tests_properties(scripts.test_sh_unknown_argument PROPERTIES
+    PASS_REGULAR_EXPRESSION "usage: scripts/test.sh \\[--all\\]" LABELS scripts TIMEOUT 30)
+endif()
