@@ -16,7 +16,7 @@ jobs=${SIFTVS_BENCHMARK_JOBS:-2}
 
 scripts/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target siftvs_benchmark # only what it runs
 
 bench=build/release/apps/siftvs_benchmark/siftvs_benchmark
 common=(--width 640 --height 480 --max-iterations 150 --seed 1 --starts 150 --jobs "$jobs")

@@ -17,7 +17,7 @@ out=${1:-results}
 
 scripts/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target siftvs_servo siftvs_figure2 # only what it runs
 
 servo=build/release/apps/siftvs_servo/siftvs_servo
 figure2=build/release/apps/siftvs_figure2/siftvs_figure2

@@ -17,7 +17,7 @@ only=${SIFTVS_LOOKAT_ONLY:-}
 
 scripts/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target siftvs_benchmark # only what it runs
 bench=build/release/apps/siftvs_benchmark/siftvs_benchmark
 common=(--scene poster --dof 6 --sampler look-at --width 640 --height 480 --max-iterations 200 --seed 1
   --jobs "$jobs")

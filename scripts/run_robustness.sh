@@ -17,7 +17,7 @@ only=${SIFTVS_ROBUSTNESS_ONLY:-}
 
 scripts/install-deps.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target siftvs_benchmark # only what it runs
 bench=build/release/apps/siftvs_benchmark/siftvs_benchmark
 methods=decoupled:full,decoupled:one-to-one,points
 free6=(--scene free --dof 6 --translation-mm 60 --tilt-deg 20 --roll-deg 180)
