@@ -53,7 +53,7 @@ def describe(name, protocol=None):
             if name == prefix:
                 return what, "-"
             flags = {"scale": "--depth scale", "robust": "--robust", "plane": "--depth plane",
-                     "spread": "--depth-feature spread"}
+                     "spread": "--depth-feature spread", "meanscale": "--depth-feature scale"}
             tokens = name[len(prefix):].split("_")
             values = " ".join(t.replace("free6", "6DOF free camera") for t in tokens if t not in flags)
             options = ", ".join(flags[t] for t in tokens if t in flags)

@@ -54,8 +54,8 @@ run hand_eye_2 "${katana4[@]}" --hand-eye "2 2 1 2 2 1"
 run hand_eye_5 "${katana4[@]}" --hand-eye "5 5 2 3 3 2"
 run objects_free6 --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 --roll-deg 180 \
   --geometry fundamental
-run objects_free6_spread --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
-  --roll-deg 180 --geometry fundamental --depth-feature spread
+run objects_free6_meanscale --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
+  --roll-deg 180 --geometry fundamental --depth-feature scale
 run objects_free6_plane --scene objects --camera free_camera --dof 6 --translation-mm 60 --tilt-deg 20 \
   --roll-deg 180 --geometry fundamental --depth plane
 
@@ -75,10 +75,6 @@ target intrinsics_10 "${free6[@]}" --intrinsics-error 10
 target depth_error_30 "${free6[@]}" --depth-error 30
 target wrong_matches_0.2_robust "${free6[@]}" --wrong-matches 0.2 --robust
 target objects "${free6[@]/free/objects}" --camera free_camera --geometry fundamental
-# the depth feature from the keypoints' spread (docs/features.md, "Depth from positions") on the same starts
-target objects_spread "${free6[@]/free/objects}" --camera free_camera --geometry fundamental --depth-feature spread
-target none_spread "${free6[@]}" --depth-feature spread
-target large_spread --scene free --dof 6 --translation-mm 100 --tilt-deg 30 --roll-deg 180 --depth-feature spread
 if [[ -z $only || large =~ $only ]]; then
   echo "== large starts: 100 mm, 30 deg, 180 deg ($target_starts starts)"
   mkdir -p "$out"

@@ -73,6 +73,7 @@ class RobustnessTable(unittest.TestCase):
         self.assertEqual(rt.describe("depth_error_15_scale"), ("Z* off", "15 % (--depth scale)"))
         self.assertEqual(rt.describe("wrong_matches_0.2_robust"), ("wrong matches", "0.2 fraction (--robust)"))
         self.assertEqual(rt.describe("image_noise_5_spread"), ("image noise", "5 grey levels (std) (--depth-feature spread)"))
+        self.assertEqual(rt.describe("objects_free6_meanscale"), ("non-flat scene", "6DOF free camera (--depth-feature scale)"))
         self.assertLess(rt.natural("distortion_-0.05"), rt.natural("distortion_-0.1"))
 
     def test_no_results_is_an_error(self):
