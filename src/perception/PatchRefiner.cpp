@@ -8,6 +8,7 @@
 #endif
 
 #include <Eigen/Dense>
+#include <opencv2/core/utility.hpp>
 #include <visp3/core/vpPixelMeterConversion.h>
 
 #include <siftvs/Exception.h>
@@ -338,12 +339,19 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
 PatchRefiner::PatchRefiner(const RefineOptions &options) : m_options(options)
 {
   validate(options);
-  const int side = 2 * options.halfSizePx + 1;
+  m_scratch.resize(1);
+  sizeScratch(m_scratch[0]);
+}
+
+// one entry per patch sample and one offset per patch column
+void PatchRefiner::sizeScratch(Scratch &scratch) const
+{
+  const int side = 2 * m_options.halfSizePx + 1;
   const auto n = static_cast<std::size_t>(side * side);
-  for (std::vector<float> *v : {&m_T, &m_Tu, &m_Tv}) {
+  for (std::vector<float> *v : {&scratch.T, &scratch.Tu, &scratch.Tv}) {
     v->resize(n);
   }
-  m_du.resize(static_cast<std::size_t>(side));
+  scratch.du.resize(static_cast<std::size_t>(side));
 }
 
 // T and its five-tap derivatives, interleaved, once per reference
@@ -393,17 +401,63 @@ void PatchRefiner::setCurrent(const cv::Mat &gray8)
   gray8.convertTo(m_current, CV_32F);
 }
 
-// Gauss–Newton with the Jacobian predicted from the reference (see the class), then the acceptance checks
-bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out)
+// both images must be set before any patch is aligned
+void PatchRefiner::requireImages() const
 {
   if (m_reference.empty() || m_current.empty()) {
     throw Exception(Exception::Code::NotInitialized,
                     "PatchRefiner::refine: call setReference() and setCurrent() first");
   }
+}
+
+bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out)
+{
+  requireImages();
+  return refineWith(m_scratch[0], xr, guess, out);
+}
+
+// contiguous stripes of patches, one scratch each, so a stripe never shares buffers whichever thread runs it; a
+// patch's result does not depend on its stripe, hence on the thread count
+void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
+                             std::vector<RefinedPatch> &out)
+{
+  if (xr.size() != guesses.size()) {
+    throw Exception(Exception::Code::InvalidArgument, "PatchRefiner::refineAll: " + std::to_string(xr.size()) +
+                                                          " positions but " + std::to_string(guesses.size()) +
+                                                          " guesses");
+  }
+  requireImages();
+  const std::size_t count = xr.size();
+  out.resize(count);
+  const std::size_t byWork = std::max<std::size_t>(1, count / kMinPatchesPerStripe);
+  const std::size_t stripes = std::min(byWork, static_cast<std::size_t>(std::max(1, cv::getNumThreads())));
+  while (m_scratch.size() < stripes) {
+    m_scratch.emplace_back();
+    sizeScratch(m_scratch.back());
+  }
+  const auto runStripe = [&](const cv::Range &range) {
+    for (int stripe = range.start; stripe < range.end; ++stripe) {
+      const auto s = static_cast<std::size_t>(stripe);
+      for (std::size_t k = s * count / stripes; k < (s + 1) * count / stripes; ++k) {
+        refineWith(m_scratch[s], xr[k], guesses[k], out[k]);
+      }
+    }
+  };
+  if (stripes == 1) {
+    runStripe(cv::Range(0, 1));
+  }
+  else {
+    cv::parallel_for_(cv::Range(0, static_cast<int>(stripes)), runStripe, static_cast<double>(stripes));
+  }
+}
+
+// Gauss–Newton with the Jacobian predicted from the reference (see the class), then the acceptance checks
+bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out) const
+{
   const RefineOptions &o = m_options;
   const int h = o.halfSizePx;
   const int side = 2 * h + 1;
-  const double count = static_cast<double>(m_T.size());
+  const double count = static_cast<double>(side * side);
 
   out = RefinedPatch();
   out.c = guess.c;
@@ -431,7 +485,7 @@ bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, Refine
   const double ou = static_cast<double>(pu) - xr.x;
   const double ov = static_cast<double>(pv) - xr.y;
   for (int ku = -h; ku <= h; ++ku) {
-    m_du[static_cast<std::size_t>(ku + h)] = static_cast<float>(ku + ou);
+    scratch.du[static_cast<std::size_t>(ku + h)] = static_cast<float>(ku + ou);
   }
 
   // H0 = Σ J0 J0ᵀ with J0 = [Tu, Tv, Tu·du, Tu·dv, Tv·du, Tv·dv, −T, −1], once per patch; dv is constant along a
@@ -443,12 +497,12 @@ bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, Refine
     const float *px = m_reference.ptr<float>(static_cast<int>(pv) + kv) + 3 * (pu - h);
     const std::size_t base = static_cast<std::size_t>(kv + h) * static_cast<std::size_t>(side);
     for (int k = 0; k < side; ++k, px += 3) {
-      m_T[base + static_cast<std::size_t>(k)] = px[0];
-      m_Tu[base + static_cast<std::size_t>(k)] = px[1];
-      m_Tv[base + static_cast<std::size_t>(k)] = px[2];
+      scratch.T[base + static_cast<std::size_t>(k)] = px[0];
+      scratch.Tu[base + static_cast<std::size_t>(k)] = px[1];
+      scratch.Tv[base + static_cast<std::size_t>(k)] = px[2];
     }
     float m[kRowMoments];
-    referenceRowMoments(&m_T[base], &m_Tu[base], &m_Tv[base], m_du.data(), side, m);
+    referenceRowMoments(&scratch.T[base], &scratch.Tu[base], &scratch.Tv[base], scratch.du.data(), side, m);
     const float uu0 = m[0], uu1 = m[1], uu2 = m[2], uv0 = m[3], uv1 = m[4], uv2 = m[5], vv0 = m[6], vv1 = m[7],
                 vv2 = m[8], ut0 = m[9], ut1 = m[10], vt0 = m[11], vt1 = m[12], u0 = m[13], u1 = m[14], v0 = m[15],
                 v1 = m[16], tt = m[17], t0 = m[18];
@@ -570,8 +624,9 @@ bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, Refine
       // the row's first sample, then steps of A's first column per sample
       const auto u0 = static_cast<float>(c.x - ox + A(0, 0) * (ou - h) + A(0, 1) * dv);
       const auto v0 = static_cast<float>(c.y - oy + A(1, 0) * (ou - h) + A(1, 1) * dv);
-      const RowSums rs = sampleRow(base, curStep, u0, v0, static_cast<float>(A(0, 0)), static_cast<float>(A(1, 0)),
-                                   side, &m_T[row], &m_Tu[row], &m_Tv[row], m_du.data(), gf, bf);
+      const RowSums rs =
+          sampleRow(base, curStep, u0, v0, static_cast<float>(A(0, 0)), static_cast<float>(A(1, 0)), side,
+                    &scratch.T[row], &scratch.Tu[row], &scratch.Tv[row], scratch.du.data(), gf, bf);
       e[0] += rs.tur;
       e[1] += rs.tvr;
       e[2] += rs.turDu;

@@ -352,18 +352,24 @@ bool SiftMatcher::refineMatches(const cv::Mat &gray)
   const bool fromModel = m_matchOptions.geometry == Geometry::Homography && !m_model.empty();
   const cv::Matx33d H = fromModel ? cv::Matx33d(m_model) : cv::Matx33d::eye();
   const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();
-  m_refinedMatches.clear();
-  m_refinedPatches.clear();
-  RefinedPatch patch;
+  m_refineTargets.clear();
+  m_refineGuesses.clear();
   for (const auto &match : m_matches) {
     const cv::KeyPoint &kr = refKps[static_cast<std::size_t>(match.second)];
     const cv::Point2d xr(kr.pt.x, kr.pt.y);
-    const PatchGuess guess = fromModel ? guessFromHomography(H, xr)
-                                       : guessFromKeypoints(kr, m_curKeypoints[static_cast<std::size_t>(match.first)]);
-    const bool accepted = m_refiner.refine(xr, guess, patch);
+    m_refineTargets.push_back(xr);
+    m_refineGuesses.push_back(fromModel
+                                  ? guessFromHomography(H, xr)
+                                  : guessFromKeypoints(kr, m_curKeypoints[static_cast<std::size_t>(match.first)]));
+  }
+  m_refiner.refineAll(m_refineTargets, m_refineGuesses, m_refineResults);
+  m_refinedMatches.clear();
+  m_refinedPatches.clear();
+  for (std::size_t k = 0; k < m_matches.size(); ++k) {
+    const RefinedPatch &patch = m_refineResults[k];
     ++m_stats.refineStatus[static_cast<std::size_t>(patch.status)];
-    if (accepted) {
-      m_refinedMatches.push_back(match);
+    if (patch.status == RefineStatus::Refined) {
+      m_refinedMatches.push_back(m_matches[k]);
       m_refinedPatches.push_back(patch);
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -511,6 +512,44 @@ TEST(PatchRefiner, StaticNoiseLeavesNoBias)
   std::cout << "noise: " << n << "/" << total << " refined, mean error (" << mean.x << ", " << mean.y << ") px, worst "
             << worst << " px\n";
   EXPECT_LT(cv::norm(mean), kMaxNoiseMeanErrorPx);
+}
+
+// the batch gives each patch exactly what refine() gives it, whatever OpenCV's thread count (the stripes
+// must not share buffers); the mismatched sizes are refused
+TEST(PatchRefiner, RefineAllEqualsRefineAtAnyThreadCount)
+{
+  const cv::Mat ref = makeTexture(kLargeImage, 33);
+  const cv::Matx23d M = affineAbout(kLargeImage, 8.0, 1.04, 0.01, cv::Point2d(-1.5, 2.5));
+  const std::vector<cv::Point2d> xr = pointsInside(siftKeypoints(ref), M, kLargeImage, 20.0);
+  ASSERT_GE(xr.size(), 200U);
+  cv::RNG rng(8);
+  std::vector<PatchGuess> guesses;
+  for (const cv::Point2d &p : xr) {
+    guesses.push_back(offGuess(M, p, 0.5, 1.02, 1.0, rng));
+  }
+  PatchRefiner refiner;
+  refiner.setReference(ref);
+  refiner.setCurrent(warpRelit(ref, M, 0.9, 8.0, 4.0, 3));
+  std::vector<RefinedPatch> one(xr.size());
+  for (std::size_t k = 0; k < xr.size(); ++k) {
+    refiner.refine(xr[k], guesses[k], one[k]);
+  }
+  const int threadsBefore = cv::getNumThreads();
+  for (int threads : {1, 2, 4}) {
+    cv::setNumThreads(threads);
+    std::vector<RefinedPatch> all;
+    refiner.refineAll(xr, guesses, all);
+    ASSERT_EQ(all.size(), xr.size());
+    for (std::size_t k = 0; k < xr.size(); ++k) {
+      EXPECT_EQ(all[k].status, one[k].status) << threads << " threads, patch " << k;
+      EXPECT_EQ(all[k].c, one[k].c) << threads << " threads, patch " << k; // bitwise: the same arithmetic
+      EXPECT_EQ(all[k].iterations, one[k].iterations) << threads << " threads, patch " << k;
+    }
+  }
+  cv::setNumThreads(threadsBefore);
+  std::vector<RefinedPatch> out;
+  guesses.pop_back();
+  EXPECT_THROW(refiner.refineAll(xr, guesses, out), siftvs::Exception);
 }
 
 // --- rejections ------------------------------------------------------------------------------------

@@ -131,8 +131,9 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
   corners within maxIterations); |sqrt(det A / det A0) − 1| > maxScaleChange; ZNCC < minCorrelation; g <= 0
   (after the correlation, whose sign g shares); predicted position standard deviation > maxPositionSigmaPx.
 
-  No heap allocation per patch, nor per frame once the image sizes are stable (member buffers). Not
-  thread-safe (one per thread); it keeps its own copy of the reference planes.
+  No heap allocation per patch, nor per frame once the image sizes and the thread count are stable (member
+  buffers). refineAll() spreads patches over OpenCV's threads; one object is not safe to call from several
+  threads. It keeps its own copy of the reference planes.
 */
 class PatchRefiner
 {
@@ -164,6 +165,18 @@ public:
   */
   bool refine(const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out);
 
+  /*!
+    \brief refine() for many patches, spread over OpenCV's threads (cv::parallel_for_, cv::getNumThreads()):
+    \p out[k] is what refine(\p xr[k], \p guesses[k], \p out[k]) gives, whatever the thread count.
+    \param xr reference keypoint positions, full-resolution reference pixels.
+    \param guesses one initial guess per position.
+    \param[out] out resized to xr.size(); a rejected patch's entry holds its status.
+    \throw siftvs::Exception (InvalidArgument) when the sizes differ, (NotInitialized) before setReference() and
+    setCurrent().
+  */
+  void refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
+                 std::vector<RefinedPatch> &out);
+
   //! Options in use.
   const RefineOptions &options() const { return m_options; }
   //! The reference as CV_32FC3 planes (T, ∂T/∂u, ∂T/∂v): grey levels and the five-tap derivative
@@ -177,11 +190,23 @@ private:
   cv::Mat m_reference;      //!< CV_32FC3 (T, Tu, Tv), made by setReference()
   cv::Mat m_referenceFloat; //!< scratch of setReference() for an 8-bit reference
   cv::Mat m_current;        //!< CV_32FC1 I, reused across frames
-  // per-patch scratch, one entry per sample (row-major over the patch)
-  std::vector<float> m_T;  //!< reference samples T(p)
-  std::vector<float> m_Tu; //!< their derivatives along u, v
-  std::vector<float> m_Tv;
-  std::vector<float> m_du; //!< offsets du = p_u − x_r of one row, reference px
+  //! Per-patch buffers, one entry per sample (row-major over the patch).
+  struct Scratch
+  {
+    std::vector<float> T;  //!< reference samples T(p)
+    std::vector<float> Tu; //!< their derivatives along u, v
+    std::vector<float> Tv;
+    std::vector<float> du; //!< offsets du = p_u − x_r of one row, reference px
+  };
+  //! Fewer patches than this per thread are not worth a thread.
+  static constexpr std::size_t kMinPatchesPerStripe = 32;
+
+  void sizeScratch(Scratch &scratch) const;
+  void requireImages() const;
+  //! The alignment itself: reads only the images and options, writes only \p scratch and \p out.
+  bool refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out) const;
+
+  std::vector<Scratch> m_scratch; //!< one per stripe of refineAll(); the first also serves refine()
 };
 
 } // namespace siftvs::perception

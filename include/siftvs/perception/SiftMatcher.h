@@ -253,6 +253,9 @@ private:
   Correspondences m_corrBuffer;                      //!< output buffer swapped with the caller's vector
   std::vector<std::pair<int, int>> m_refinedMatches; //!< the refined subset of m_matches (swapped in when used)
   std::vector<RefinedPatch> m_refinedPatches;        //!< one per refined match
+  std::vector<cv::Point2d> m_refineTargets;          //!< per verified match: its reference keypoint, px
+  std::vector<PatchGuess> m_refineGuesses;           //!< its initial guess in the current image
+  std::vector<RefinedPatch> m_refineResults;         //!< its alignment (refined or not)
   MatchStats m_stats;
 
   // tracking state: the verified homographies of the last two frames (if they were consecutive successes)
