@@ -1,6 +1,9 @@
 # siftvs_add_library(<component> SOURCES ...): the library target siftvs_<component> with the alias
 # siftvs::<component> (its exported name), versioned, position independent, the public include/
 # directory, the project's warnings, and installed into the exported siftvsTargets.
+# Its internal headers live beside its sources (src/<component>/, included as "Header.h"); the
+# target siftvs_<component>_internal (build tree only, never installed) gives that directory to the
+# tests, benchmarks and fuzz targets that exercise them.
 function(siftvs_add_library component)
   cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   set(target siftvs_${component})
@@ -15,6 +18,10 @@ function(siftvs_add_library component)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_library(${target}_internal INTERFACE)
+  target_include_directories(${target}_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target}_internal INTERFACE ${target})
   siftvs_set_warnings(${target})
   install(TARGETS ${target} EXPORT siftvsTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
