@@ -1,4 +1,5 @@
-# Tests of the Python figure and report scripts (plot_run.py, paper_figures.py, robustness_table.py).
+# Tests of the Python figure and report scripts (plot_run.py, paper_figures.py, robustness_table.py,
+# lookat_table.py).
 # They need Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy; a `python3` earlier
 # on PATH (e.g. pyenv's) usually lacks matplotlib, so only /usr/bin is searched.
 find_program(SIFTVS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -32,6 +33,14 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME scripts.robustness_table
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_table.py)
   set_tests_properties(scripts.robustness_table PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
+endif()
+
+# scripts/lookat_table.py, standard library only
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.lookat_table
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_lookat_table.py)
+  set_tests_properties(scripts.lookat_table PROPERTIES
     ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()
 
