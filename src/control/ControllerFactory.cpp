@@ -4,9 +4,10 @@
 #include <sstream>
 
 #include <siftvs/Exception.h>
-#include <siftvs/control/ImageMomentsController.h>
-#include <siftvs/control/MomentController.h>
-#include <siftvs/control/PointIbvsController.h>
+
+#include "ImageMomentsController.h"
+#include "MomentController.h"
+#include "PointIbvsController.h"
 
 namespace siftvs::control
 {
@@ -215,6 +216,13 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     return std::make_unique<PointIbvsController>(settings);
   }
   return std::make_unique<ImageMomentsController>(settings);
+}
+
+
+// the caller's servo behind the interface
+std::unique_ptr<TwistController> makeController(MomentServo &servo)
+{
+  return std::make_unique<MomentController>(servo);
 }
 
 } // namespace siftvs::control

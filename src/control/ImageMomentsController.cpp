@@ -1,4 +1,4 @@
-#include <siftvs/control/ImageMomentsController.h>
+#include "ImageMomentsController.h"
 
 #include <vector>
 

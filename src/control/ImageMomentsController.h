@@ -1,11 +1,13 @@
 /*!
   \file ImageMomentsController.h
   \brief The other ViSP baseline: Tahri-Chaumette image moments of the matched points.
+
+  Internal to siftvs::control (src/control/, not installed; tests reach it through siftvs_control_internal).
 */
 #ifndef SIFTVS_CONTROL_IMAGEMOMENTSCONTROLLER_H
 #define SIFTVS_CONTROL_IMAGEMOMENTSCONTROLLER_H
 
-#include <siftvs/control/VispTaskController.h>
+#include "VispTaskController.h"
 
 namespace siftvs::control
 {

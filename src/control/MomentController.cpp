@@ -1,4 +1,4 @@
-#include <siftvs/control/MomentController.h>
+#include "MomentController.h"
 
 namespace siftvs::control
 {

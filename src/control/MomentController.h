@@ -1,6 +1,8 @@
 /*!
   \file MomentController.h
   \brief The paper's SIFT-moment schemes (siftvs::MomentServo) behind the TwistController interface.
+
+  Internal to siftvs::control (src/control/, not installed; tests reach it through siftvs_control_internal).
 */
 #ifndef SIFTVS_CONTROL_MOMENTCONTROLLER_H
 #define SIFTVS_CONTROL_MOMENTCONTROLLER_H

@@ -1,4 +1,4 @@
-#include <siftvs/control/PointIbvsController.h>
+#include "PointIbvsController.h"
 
 namespace siftvs::control
 {

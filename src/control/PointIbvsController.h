@@ -1,6 +1,8 @@
 /*!
   \file PointIbvsController.h
   \brief The baseline a ViSP user would write first: point-feature IBVS over every correspondence.
+
+  Internal to siftvs::control (src/control/, not installed; tests reach it through siftvs_control_internal).
 */
 #ifndef SIFTVS_CONTROL_POINTIBVSCONTROLLER_H
 #define SIFTVS_CONTROL_POINTIBVSCONTROLLER_H
@@ -9,7 +11,7 @@
 
 #include <visp3/visual_features/vpFeaturePoint.h>
 
-#include <siftvs/control/VispTaskController.h>
+#include "VispTaskController.h"
 
 namespace siftvs::control
 {

@@ -1,4 +1,4 @@
-#include <siftvs/control/VispTaskController.h>
+#include "VispTaskController.h"
 
 #include <cmath>
 #include <string>

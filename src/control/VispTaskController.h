@@ -2,6 +2,8 @@
   \file VispTaskController.h
   \brief What the two ViSP baselines (point IBVS, image moments) share: a vpServo task per call,
   the gain, the 4DOF camera-axis mask, speed limits, error and timings.
+
+  Internal to siftvs::control (src/control/, not installed; tests reach it through siftvs_control_internal).
 */
 #ifndef SIFTVS_CONTROL_VISPTASKCONTROLLER_H
 #define SIFTVS_CONTROL_VISPTASKCONTROLLER_H

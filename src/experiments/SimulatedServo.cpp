@@ -4,7 +4,6 @@
 
 #include <siftvs/Exception.h>
 #include <siftvs/sim/KatanaRobot.h>
-#include <siftvs/sim/Texture.h>
 
 namespace siftvs::experiments
 {
@@ -53,12 +52,11 @@ SimulatedServo::SimulatedServo(const SimulatedServoSpec &spec)
     m_scene.setLightChange(p.lightIntensity, p.lightAzimuthDeg); // the current frames only
   }
   if (p.texture != TexturePerturbation::None) {
-    const int texture = m_scene.target().textureId;
-    if (texture < 0) {
+    if (m_scene.target().textureId < 0) {
       throw Exception(Exception::Code::InvalidArgument,
                       "the texture perturbation: the scene's target has no texture to perturb");
     }
-    m_cleanTexture = sim::textureImage(*m_scene.model().model(), texture); // after the reference image
+    m_cleanTexture = m_scene.targetTexture(); // after the reference image
   }
 }
 
@@ -71,9 +69,7 @@ void SimulatedServo::perturbTexture(unsigned int seed)
   }
   const unsigned int textureSeed = runPerturbationSeed(m_perturbations.seed, seed);
   m_textureDraw = experiments::perturbTexture(m_cleanTexture, m_perturbations.texture, textureSeed, m_perturbedTexture);
-  const int texture = m_scene.target().textureId;
-  sim::replaceTexture(*m_scene.model().model(), texture, m_perturbedTexture);
-  m_scene.renderer().uploadTexture(texture);
+  m_scene.setTargetTexture(m_perturbedTexture); // the model's and the renderer's
   m_textureSeed = static_cast<long long>(seed);
 }
 

@@ -1,4 +1,4 @@
-#include <siftvs/sim/CameraModel.h>
+#include "CameraModel.h"
 
 #include <siftvs/Exception.h>
 

@@ -5,6 +5,8 @@
   Frames: a MuJoCo camera looks along its -z axis with +y up. The vision camera frame c has x right,
   y down, z forward (along the optical axis); it is the MuJoCo camera frame turned 180 deg about x:
   p_c = diag(1, -1, -1) p_mj. World frame w is MuJoCo's world. All translations in metres.
+
+  Internal to siftvs::sim (src/sim/, not installed; tests reach it through siftvs_sim_internal).
 */
 #ifndef SIFTVS_SIM_CAMERAMODEL_H
 #define SIFTVS_SIM_CAMERAMODEL_H

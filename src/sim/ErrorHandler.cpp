@@ -1,4 +1,4 @@
-#include <siftvs/sim/ErrorHandler.h>
+#include "ErrorHandler.h"
 
 #include <mujoco/mujoco.h>
 

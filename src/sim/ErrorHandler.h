@@ -15,6 +15,8 @@
     stderr and returned from, as MuJoCo does with a user handler that returns.
   - Warnings (mju_warning) are counted, the last few kept, and echoed to stderr unless silenced.
   Nothing is written to MUJOCO_LOG.TXT, nothing reads stdin, nothing calls exit().
+
+  Internal to siftvs::sim (src/sim/, not installed; tests reach it through siftvs_sim_internal).
 */
 #ifndef SIFTVS_SIM_ERRORHANDLER_H
 #define SIFTVS_SIM_ERRORHANDLER_H

@@ -1,11 +1,12 @@
 #include <siftvs/sim/FreeCamera.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
 
 #include <visp3/core/vpExponentialMap.h>
 
 #include <cmath>
+
+#include "CameraModel.h"
 
 namespace siftvs::sim
 {

@@ -1,8 +1,6 @@
 #include <siftvs/sim/KatanaArm.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
-#include <siftvs/sim/ErrorHandler.h>
 
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpThetaUVector.h>
@@ -12,6 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "CameraModel.h"
+#include "ErrorHandler.h"
 
 namespace siftvs::sim
 {

@@ -1,9 +1,10 @@
 #include <siftvs/sim/Model.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/ErrorHandler.h>
 
 #include <fstream>
+
+#include "ErrorHandler.h"
 
 namespace siftvs::sim
 {

@@ -1,4 +1,4 @@
-#include <siftvs/sim/ModelPaths.h>
+#include "ModelPaths.h"
 
 #include <cstdlib>
 #include <filesystem>

@@ -2,6 +2,8 @@
   \file ModelPaths.h
   \brief Where the shipped scene files are: the source tree's models/ in a build tree, or
   PREFIX/share/siftvs/models once installed, or $SIFTVS_MODELS_DIR.
+
+  Internal to siftvs::sim (src/sim/, not installed; tests reach it through siftvs_sim_internal).
 */
 #ifndef SIFTVS_SIM_MODELPATHS_H
 #define SIFTVS_SIM_MODELPATHS_H

@@ -1,13 +1,14 @@
 #include <siftvs/sim/Renderer.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
-#include <siftvs/sim/ErrorHandler.h>
 
 #include <GL/osmesa.h>
 
 #include <cstring>
 #include <string>
+
+#include "CameraModel.h"
+#include "ErrorHandler.h"
 
 namespace siftvs::sim
 {

@@ -1,10 +1,11 @@
 #include <siftvs/sim/Scene.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
-#include <siftvs/sim/ErrorHandler.h>
 
 #include <string>
+
+#include "CameraModel.h"
+#include "ErrorHandler.h"
 
 namespace siftvs::sim
 {

@@ -3,12 +3,13 @@
 #include <cmath>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
-#include <siftvs/sim/ErrorHandler.h>
 #include <siftvs/sim/FreeCameraRobot.h>
 #include <siftvs/sim/KatanaRobot.h>
-#include <siftvs/sim/ModelPaths.h>
-#include <siftvs/sim/Texture.h>
+
+#include "CameraModel.h"
+#include "ErrorHandler.h"
+#include "ModelPaths.h"
+#include "Texture.h"
 
 namespace siftvs::sim
 {
@@ -26,6 +27,17 @@ int cameraOf(const Model &model, const std::string &camera)
     throw Exception(Exception::Code::InvalidArgument, "the scene has no camera");
   }
   return id;
+}
+
+
+// the target's texture id, or why there is none
+int targetTextureId(const Model &model)
+{
+  const int texture = targetGeometry(model).textureId;
+  if (texture < 0) {
+    throw Exception(Exception::Code::InvalidArgument, "the scene's target has no texture");
+  }
+  return texture;
 }
 
 } // namespace
@@ -137,6 +149,19 @@ void SceneSetup::setLightChange(double intensity, double azimuthDeg)
     m->vis.headlight.diffuse[i] = static_cast<float>(intensity * m_headlightDiffuse[i]);
   }
   m_model->forward(); // light_xdir follows light_dir
+}
+
+
+// the model's texels of the target, as an image
+cv::Mat SceneSetup::targetTexture() const { return textureImage(*m_model->model(), targetTextureId(*m_model)); }
+
+
+// the model's texels, then the renderer's copy of them
+void SceneSetup::setTargetTexture(const cv::Mat &image)
+{
+  const int texture = targetTextureId(*m_model);
+  replaceTexture(*m_model->model(), texture, image);
+  m_renderer->uploadTexture(texture);
 }
 
 

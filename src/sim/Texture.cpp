@@ -1,4 +1,4 @@
-#include <siftvs/sim/Texture.h>
+#include "Texture.h"
 
 #include <siftvs/Exception.h>
 

@@ -5,6 +5,8 @@
   MuJoCo 2.2 decodes only PNG, so the image is decoded with OpenCV, resized to the texture's size
   in the model and written into mjModel::tex_rgb, top row first (the layout MuJoCo's own PNG loader
   produces). An existing Renderer must then re-upload it with Renderer::uploadTexture().
+
+  Internal to siftvs::sim (src/sim/, not installed; tests reach it through siftvs_sim_internal).
 */
 #ifndef SIFTVS_SIM_TEXTURE_H
 #define SIFTVS_SIM_TEXTURE_H

@@ -1,8 +1,9 @@
 #include <siftvs/synthetic/SyntheticServoLoop.h>
 
+#include <memory>
 #include <utility>
 
-#include <siftvs/control/MomentController.h>
+#include <siftvs/control/ControllerFactory.h>
 #include <siftvs/control/SimulatorCameraRobot.h>
 #include <siftvs/synthetic/SyntheticObserver.h>
 
@@ -110,8 +111,8 @@ SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, control::Twis
 SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, MomentServo &servo, const vpHomogeneousMatrix &cdMo,
                                       const vpHomogeneousMatrix &cMoStart, const SyntheticLoopOptions &options)
 {
-  control::MomentController controller(servo);
-  return runSyntheticServo(scene, controller, cdMo, cMoStart, options);
+  const std::unique_ptr<control::TwistController> controller = control::makeController(servo);
+  return runSyntheticServo(scene, *controller, cdMo, cMoStart, options);
 }
 
 } // namespace siftvs::synthetic

@@ -1,12 +1,13 @@
-// makeController and Method: every method name parses and prints back, lists parse, and the
-// factory rejects what it cannot build with a clear InvalidArgument.
+// makeController and Method: every method name parses and prints back, lists parse, the factory
+// rejects what it cannot build with a clear InvalidArgument and runs a caller's MomentServo.
 #include <gtest/gtest.h>
 
 #include <siftvs/Exception.h>
 #include <siftvs/control/ControllerFactory.h>
-#include <siftvs/control/ImageMomentsController.h>
-#include <siftvs/control/MomentController.h>
-#include <siftvs/control/PointIbvsController.h>
+
+#include "ImageMomentsController.h"
+#include "MomentController.h"
+#include "PointIbvsController.h"
 
 namespace siftvs::control
 {
@@ -79,6 +80,19 @@ TEST(ControllerFactory, BuildsTheRightController)
   EXPECT_NE(dynamic_cast<const PointIbvsController *>(makeController(config).get()), nullptr);
   config.method = Method::parse("moments");
   EXPECT_NE(dynamic_cast<const ImageMomentsController *>(makeController(config).get()), nullptr);
+}
+
+TEST(ControllerFactory, RunsTheCallersServo)
+{
+  MomentServo servo(Scheme::Coupled4Dof);
+  servo.setLambda(2.0);
+  const auto controller = makeController(servo);
+  const auto *mc = dynamic_cast<const MomentController *>(controller.get());
+  ASSERT_NE(mc, nullptr);
+  EXPECT_EQ(&mc->servo(), &servo);
+  EXPECT_DOUBLE_EQ(controller->gain(), 2.0 * servo.minFeatureGain());
+  servo.setLambda(4.0); // the caller's settings apply
+  EXPECT_DOUBLE_EQ(controller->gain(), 4.0 * servo.minFeatureGain());
 }
 
 TEST(ControllerFactory, RejectsUnsupportedCombinations)

@@ -29,7 +29,7 @@ endfunction()
 siftvs_add_fuzzer(fuzz_moment_servo MAX_LEN 4096 LIBS siftvs::features)
 siftvs_add_fuzzer(fuzz_features MAX_LEN 4096 LIBS siftvs::features)
 if(TARGET siftvs_sim)
-  siftvs_add_fuzzer(fuzz_texture MAX_LEN 8192 LIBS siftvs::sim)
+  siftvs_add_fuzzer(fuzz_texture MAX_LEN 8192 LIBS siftvs_sim_internal)
 endif()
 if(TARGET siftvs_sim)
   # the parser alone, not the whole benchmark program (perception, experiments) it lives in

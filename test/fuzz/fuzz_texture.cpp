@@ -2,7 +2,8 @@
 // contents, into a small model with a 2d texture. Invariant: the texture replaced, or a
 // siftvs::Exception (IoError, InvalidArgument) with a message; never a crash or an OpenCV exception.
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/Texture.h>
+
+#include "Texture.h"
 
 #include "FuzzInvariants.h"
 #include "FuzzTempFile.h"

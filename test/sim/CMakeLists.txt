@@ -1,4 +1,4 @@
-# Tests of siftvs::sim: one executable per source file of src/sim.
+# Tests of siftvs::sim: one executable per source file of src/sim (the internal headers through siftvs_sim_internal).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 
 # Under the Debug preset's AddressSanitizer, ignore Mesa's own per-context leaks (see lsan.supp).
@@ -18,7 +18,7 @@ set(_sim_tests
 foreach(_name IN LISTS _sim_tests)
   siftvs_add_gtest(test_sim_${_name}
     SOURCES test_${_name}.cpp
-    LIBS siftvs::sim opencv_imgproc opencv_imgcodecs opencv_features2d visp_robot
+    LIBS siftvs_sim_internal opencv_imgproc opencv_imgcodecs opencv_features2d visp_robot
     PROPERTIES LABELS sim TIMEOUT 120 ENVIRONMENT "${_sim_env}")
 endforeach()
 

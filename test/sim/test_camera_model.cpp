@@ -1,9 +1,10 @@
 // Intrinsics from fovy and resolution; poses in the vision convention.
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/Scene.h>
+
+#include "CameraModel.h"
+#include "ModelPaths.h"
 
 #include <gtest/gtest.h>
 

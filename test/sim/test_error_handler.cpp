@@ -1,9 +1,10 @@
 // MuJoCo's default error handler is replaced: errors become siftvs::Exception with MuJoCo's
 // message, warnings are counted, nothing blocks, exits or writes MUJOCO_LOG.TXT.
 #include <siftvs/Exception.h>
-#include <siftvs/sim/ErrorHandler.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
+
+#include "ErrorHandler.h"
+#include "ModelPaths.h"
 
 #include <stdexcept>
 

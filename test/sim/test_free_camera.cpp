@@ -1,11 +1,12 @@
 // The free camera integrates camera-frame twists exactly as vpSimulatorCamera.
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
 #include <siftvs/sim/FreeCamera.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/PoseDisplacement.h>
 #include <siftvs/sim/Scene.h>
+
+#include "CameraModel.h"
+#include "ModelPaths.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,12 @@
 // The Katana eye-in-hand camera: Jacobian, 4DOF twist tracking through the servos, joint limits.
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
 #include <siftvs/sim/KatanaArm.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/PoseDisplacement.h>
 #include <siftvs/sim/Scene.h>
+
+#include "CameraModel.h"
+#include "ModelPaths.h"
 
 #include <gtest/gtest.h>
 

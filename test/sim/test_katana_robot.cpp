@@ -4,8 +4,9 @@
 #include <siftvs/Exception.h>
 #include <siftvs/sim/KatanaRobot.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/PoseDisplacement.h>
+
+#include "ModelPaths.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,9 @@
 // Every shipped model loads without warnings and stays stable under random controls; the models
 // directory is found and can be overridden.
-#include <siftvs/sim/ErrorHandler.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
+
+#include "ErrorHandler.h"
+#include "ModelPaths.h"
 
 #include <gtest/gtest.h>
 

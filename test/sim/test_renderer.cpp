@@ -1,14 +1,15 @@
 // Rendered images and depth agree with vpCameraParameters, wMc and the target geometry.
 #include <siftvs/Exception.h>
-#include <siftvs/sim/CameraModel.h>
 #include <siftvs/sim/FreeCamera.h>
 #include <siftvs/sim/KatanaArm.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/PoseDisplacement.h>
 #include <siftvs/sim/Renderer.h>
 #include <siftvs/sim/Scene.h>
-#include <siftvs/sim/Texture.h>
+
+#include "CameraModel.h"
+#include "ModelPaths.h"
+#include "Texture.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>

@@ -1,12 +1,15 @@
-// The target texture can be replaced at run time by a PNG or JPEG decoded with OpenCV.
+// The target texture can be replaced at run time by a PNG or JPEG decoded with OpenCV, also through
+// SceneSetup (the model's texels and the renderer's copy at once).
 #include <siftvs/Exception.h>
 #include <siftvs/sim/FreeCamera.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/PoseDisplacement.h>
 #include <siftvs/sim/Renderer.h>
 #include <siftvs/sim/Scene.h>
-#include <siftvs/sim/Texture.h>
+#include <siftvs/sim/SceneSetup.h>
+
+#include "ModelPaths.h"
+#include "Texture.h"
 
 #include <gtest/gtest.h>
 
@@ -214,6 +217,30 @@ TEST(Texture, UploadChangesTheRenderedImage)
   cv::meanStdDev(after, meanAfter, stdAfter);
   EXPECT_GT(stdBefore[0], 30.0);               // the default texture is busy
   EXPECT_LT(stdAfter[0], kRenderedUniformStd); // the uniform one is flat
+}
+
+TEST(Texture, SceneSetupReadsAndReplacesTheTargetsTexture)
+{
+  siftvs::sim::SceneSetup scene(
+      siftvs::sim::SceneSpec{"free", "", "", siftvs::sim::RenderOptions{160, 120, false, 2000}});
+  scene.model().resetToKeyframe("reference");
+  const int tex = scene.target().textureId;
+  ASSERT_GE(tex, 0);
+  const cv::Mat clean = scene.targetTexture();
+  EXPECT_EQ(cv::norm(clean, siftvs::sim::textureImage(*scene.model().model(), tex), cv::NORM_INF), 0.0);
+  cv::Mat before;
+  scene.renderer().renderBgr(scene.model().data(), scene.cameraId(), before);
+  scene.setTargetTexture(cv::Mat(8, 8, CV_8UC3, cv::Scalar(200, 200, 200)));
+  EXPECT_EQ(scene.targetTexture().at<cv::Vec3b>(500, 500), cv::Vec3b(200, 200, 200));
+  cv::Mat after;
+  scene.renderer().renderBgr(scene.model().data(), scene.cameraId(), after); // uploaded: no uploadTexture() here
+  cv::Scalar meanBefore, stdBefore, meanAfter, stdAfter;
+  cv::meanStdDev(before, meanBefore, stdBefore);
+  cv::meanStdDev(after, meanAfter, stdAfter);
+  EXPECT_GT(stdBefore[0], 30.0);
+  EXPECT_LT(stdAfter[0], kRenderedUniformStd);
+  scene.setTargetTexture(clean);
+  EXPECT_EQ(cv::norm(scene.targetTexture(), clean, cv::NORM_INF), 0.0); // the texture's size: copied as it is
 }
 
 // The default texture is rich at the scales SIFT sees at 320 x 240, and its matches are stable.

@@ -9,6 +9,8 @@
   config.desiredDepth = 0.25;
   std::unique_ptr<siftvs::control::TwistController> controller = siftvs::control::makeController(config);
   \endcode
+
+  A MomentServo set up by hand runs through makeController(MomentServo &) as well.
 */
 #ifndef SIFTVS_CONTROL_CONTROLLERFACTORY_H
 #define SIFTVS_CONTROL_CONTROLLERFACTORY_H
@@ -92,6 +94,14 @@ std::string depthModeName(DepthMode mode);
   depth mode other than Z*, robust means or a depth feature other than the mean scale on a ViSP baseline.
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
+
+/*!
+  \brief A controller that runs \p servo as it is configured, every MomentServo setting included (e.g.
+  a depth plane, DepthMode::UserPlane, which a ControllerConfig cannot hold); its gain() is
+  \f$ \lambda \f$ times the smallest feature gain (1/s). \p servo stays the caller's and must outlive
+  the controller; settings changed on it later apply from the next computeControlLaw().
+*/
+std::unique_ptr<TwistController> makeController(MomentServo &servo);
 
 } // namespace siftvs::control
 

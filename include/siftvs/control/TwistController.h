@@ -32,9 +32,9 @@ struct ControllerTimings
   correspondences, a degenerate set, a singular interaction matrix, NaN input) computeControlLaw()
   throws siftvs::Exception and the robot should be stopped.
 
-  Implementations: MomentController (the paper's features through siftvs::MomentServo),
-  PointIbvsController and ImageMomentsController (ViSP baselines); makeController() builds any
-  of them from a ControllerConfig.
+  makeController() builds one of siftvs' own implementations from a ControllerConfig: the paper's
+  features through siftvs::MomentServo, or a ViSP baseline (point IBVS, image moments); it also
+  runs a MomentServo set up by hand.
 */
 class TwistController
 {

@@ -49,7 +49,7 @@ DataPtr makeData(const mjModel *m);
 /*!
   \brief A compiled model with one simulation state.
 
-  All MuJoCo calls made here are guarded (see ErrorHandler.h): an mju_error becomes a
+  All MuJoCo calls made here are guarded (siftvs' own MuJoCo error handler): an mju_error becomes a
   siftvs::Exception instead of terminating the process. Movable, not copyable; a Renderer,
   FreeCamera or KatanaArm keeps a pointer to it, so do not move it while they exist.
 */

@@ -94,7 +94,7 @@ public:
   //! Metric depth as an OpenCV 32FC1 matrix.
   void renderDepth(mjData *d, int camId, cv::Mat &depth);
 
-  //! Re-uploads texture texId of the model to the GL context (after replaceTexture()).
+  //! Re-uploads texture texId of the model to the GL context after its texels changed.
   void uploadTexture(int texId);
 
   //! Near clipping distance in metres (vis.map.znear * stat.extent).

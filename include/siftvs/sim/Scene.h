@@ -42,7 +42,7 @@ struct TargetGeometry
   vpHomogeneousMatrix wMo; //!< pose of o in the world, metres
   double halfWidth = 0.0;  //!< half-extent along x of o, metres
   double halfHeight = 0.0; //!< half-extent along y of o, metres
-  int textureId = -1;      //!< the target's texture id, for replaceTexture(), or -1
+  int textureId = -1;      //!< the target's texture id (SceneSetup::setTargetTexture() replaces it), or -1
 };
 
 //! The target geometry from geom "target" of the current state (its kinematics must be up to date).

@@ -1,7 +1,7 @@
 /*!
   \file SceneSetup.h
   \brief The one scene set-up every siftvs program uses: model, replaced texture, servo camera,
-  robot kind, renderer and reference pose.
+  robot kind, renderer and reference pose; the target's texture read and changed at run time.
 */
 #ifndef SIFTVS_SIM_SCENESETUP_H
 #define SIFTVS_SIM_SCENESETUP_H
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core/mat.hpp>
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
@@ -119,6 +120,24 @@ public:
     \p azimuthDeg about the world's vertical. (1, 0) restores the scene's own lights.
   */
   void setLightChange(double intensity, double azimuthDeg);
+
+  /*!
+    \brief A copy of the target's texture as the model holds it now: 8-bit BGR, top row first, one
+    pixel per texel (the texture's width x height in the model).
+    \throw siftvs::Exception InvalidArgument when the scene's target has no texture.
+  */
+  cv::Mat targetTexture() const;
+
+  /*!
+    \brief Replaces the target's texture by \p image (8-bit grey, BGR or BGRA, as OpenCV stores it) and
+    uploads it to the renderer: the frames rendered from now on show it (the reference image, if already
+    taken, keeps the old one). The image is resized to the texture's width x height (area averaging when
+    shrinking, bilinear when enlarging; an image of that size is copied as it is), so it covers the
+    target exactly whatever its aspect ratio.
+    \throw siftvs::Exception InvalidArgument when the scene's target has no texture, or the image is
+    empty or not 8-bit with 1, 3 or 4 channels.
+  */
+  void setTargetTexture(const cv::Mat &image);
 
 private:
   SceneSpec m_spec;

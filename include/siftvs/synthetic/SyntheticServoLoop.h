@@ -70,7 +70,7 @@ SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, control::Twis
                                       const vpHomogeneousMatrix &cdMo, const vpHomogeneousMatrix &cMoStart,
                                       const SyntheticLoopOptions &options);
 
-//! As above with a MomentServo (through control::MomentController).
+//! As above with a MomentServo, run as it is configured (through control::makeController(MomentServo &)).
 SyntheticLoopResult runSyntheticServo(const SyntheticScene &scene, MomentServo &servo, const vpHomogeneousMatrix &cdMo,
                                       const vpHomogeneousMatrix &cMoStart, const SyntheticLoopOptions &options);
 

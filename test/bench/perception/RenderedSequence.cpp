@@ -5,9 +5,9 @@
 
 #include <siftvs/sim/FreeCamera.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/Renderer.h>
 #include <siftvs/sim/Scene.h>
+#include <siftvs/sim/SceneSetup.h>
 
 namespace siftvs::bench
 {
@@ -39,7 +39,7 @@ cv::Mat renderGray(sim::Renderer &renderer, sim::Model &model, sim::FreeCamera &
 // start pose, then geometric decay of the start displacement's twist towards the reference pose
 RenderedSequence recordSequence(const SequenceSpec &spec)
 {
-  sim::Model model(sim::scenePath(sim::SceneKind::FreeCamera));
+  sim::Model model(sim::resolveScenePath("free"));
   sim::FreeCamera camera(model);
   sim::Renderer renderer(model.model(), sim::RenderOptions{spec.width, spec.height, false, 2000});
   RenderedSequence seq;

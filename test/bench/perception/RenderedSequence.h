@@ -38,7 +38,7 @@ struct RenderedSequence
 };
 
 /*!
-  \brief Renders the free-camera scene (siftvs::sim::SceneKind::FreeCamera) along the trajectory of \p spec.
+  \brief Renders the free-camera scene (scene_free_camera.xml, "free") along the trajectory of \p spec.
 
   Grey conversion is OpenCV's BGR2GRAY, as siftvs_servo does.
   \throw siftvs::Exception from the simulator (missing model, no OSMesa context).

@@ -3,9 +3,9 @@
 #include <siftvs/sim/FreeCamera.h>
 #include <siftvs/sim/KatanaArm.h>
 #include <siftvs/sim/Model.h>
-#include <siftvs/sim/ModelPaths.h>
 #include <siftvs/sim/Renderer.h>
 #include <siftvs/sim/Scene.h>
+#include <siftvs/sim/SceneSetup.h>
 
 #include <benchmark/benchmark.h>
 
@@ -19,7 +19,7 @@ using namespace siftvs::sim;
 // Renders the Katana eye-in-hand view at the reference pose; args: width, height, quality, depth.
 void BM_Render(benchmark::State &state)
 {
-  Model model(scenePath(SceneKind::Katana));
+  Model model(resolveScenePath("katana"));
   model.resetToKeyframe(names::kReferenceKey);
   RenderOptions options;
   options.width = static_cast<int>(state.range(0));
@@ -49,7 +49,7 @@ BENCHMARK(BM_Render)
 // Creating a renderer (OSMesa context, mjr_makeContext with texture upload and mipmaps).
 void BM_RendererCreate(benchmark::State &state)
 {
-  Model model(scenePath(SceneKind::Katana));
+  Model model(resolveScenePath("katana"));
   RenderOptions options;
   options.width = 320;
   options.height = 240;
@@ -63,7 +63,7 @@ BENCHMARK(BM_RendererCreate)->Unit(benchmark::kMillisecond)->Iterations(5);
 // One mj_step of the Katana scene (1 ms timestep, implicit integrator).
 void BM_PhysicsStep(benchmark::State &state)
 {
-  Model model(scenePath(SceneKind::Katana));
+  Model model(resolveScenePath("katana"));
   model.resetToKeyframe(names::kReferenceKey);
   for (auto _ : state) {
     model.step(1);
@@ -74,7 +74,7 @@ BENCHMARK(BM_PhysicsStep)->Unit(benchmark::kMicrosecond);
 // One 40 ms Katana control period: Jacobian, damped least squares, 40 servo steps, mj_forward.
 void BM_KatanaControlPeriod(benchmark::State &state)
 {
-  Model model(scenePath(SceneKind::Katana));
+  Model model(resolveScenePath("katana"));
   KatanaArm arm(model);
   arm.reset(names::kReferenceKey);
   vpColVector v(6);
@@ -91,7 +91,7 @@ BENCHMARK(BM_KatanaControlPeriod)->Unit(benchmark::kMicrosecond);
 // One free-camera twist (exponential map, mocap update, mj_forward).
 void BM_FreeCameraTwist(benchmark::State &state)
 {
-  Model model(scenePath(SceneKind::FreeCamera));
+  Model model(resolveScenePath("free"));
   FreeCamera camera(model);
   vpColVector v(6);
   v[5] = 0.01;
