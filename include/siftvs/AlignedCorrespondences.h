@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include <siftvs/KeypointKinematics.h>
 #include <siftvs/PlaneDepth.h>
 #include <siftvs/SiftPoint.h>
+#include <siftvs/Types.h>
 
 namespace siftvs
 {

@@ -7,25 +7,30 @@
 #define SIFTVS_FEATURELINEDISTORTION_H
 
 #include <cstddef>
+#include <memory>
 
-#include <siftvs/LineDistortionMoments.h>
 #include <siftvs/SiftFeature.h>
 
 namespace siftvs
 {
+
+namespace detail
+{
+struct FeatureAccess; // siftvs's own tests' access to the internals (src/features, not installed)
+} // namespace detail
 
 /*!
   \brief Line distortion \f$ (f_\alpha, f_\beta) \f$ (dim 2, normalized units).
 
   \f$ f_\alpha \f$ weights each line length \f$ \ell_{ij} \f$ (de-rotated current points) by
   \f$ -(\hat y_i + \hat y_j) \f$, \f$ f_\beta \f$ by \f$ -(\hat x_i + \hat x_j) \f$, both normalized
-  by the total length (LineDistortionMoments); a rotation about x stretches the lines on one side of
-  the principal row and shrinks those on the other. The desired values use the desired points. Their
+  by the total length (docs/features.md, "Line distortion"); a rotation about x stretches the lines on
+  one side of the principal row and shrinks those on the other. The desired values use the desired points. Their
   sensitivity is small (second-order perspective, about 0.02 against 3 for the centroid at 0.3 m):
   these are the noisiest features.
 
-  The sums run over about \f$ n k \f$ pairs chosen from the desired keypoints
-  (LineDistortionPairSelection; k = setPairsPerKeypoint(), all pairs when \f$ n \le 2k+1 \f$), the
+  The sums run over about \f$ n k \f$ pairs chosen from the desired keypoints only (a hash ring
+  of the reference keypoints; k = setPairsPerKeypoint(), all pairs when \f$ n \le 2k+1 \f$), the
   same pairs for s and s*. Cost O(n k) per build.
   \throw from buildFrom: TooFewCorrespondences (n < 3), DegeneratePointSet (coincident or collinear
   current points: lines along one direction carry no information about the other rotation).
@@ -35,22 +40,40 @@ class FeatureLineDistortion : public SiftFeature
 public:
   //! Smallest eigenvalue ratio of the current points' covariance accepted by default.
   static constexpr double kDefaultMinEigenRatio = 1e-4;
+  //! setPairsPerKeypoint() value meaning all n(n-1)/2 pairs (the paper's moments, O(n^2)).
+  static constexpr std::size_t kAllPairs = 0;
+  /*!
+    \brief Default k: 16 pairs per keypoint. Measured (docs/features.md, n = 300 and 1000): the noise of
+    \f$ f_\alpha, f_\beta \f$ is at most 7 % above all pairs' under keypoint noise and 12 % above under
+    a changing match set (k = 8: 10 % and 22 %), the 6DOF loops take the same iterations; at n = 1000
+    it uses 3.2 % of the pairs.
+  */
+  static constexpr std::size_t kDefaultPairsPerKeypoint = 16;
 
   //! A zero feature of dimension 2.
   FeatureLineDistortion();
+  //! A copy: k, values, pairs and pairing state.
+  FeatureLineDistortion(const FeatureLineDistortion &other);
+  //! Moves \p other's state in; \p other stays a valid feature.
+  FeatureLineDistortion(FeatureLineDistortion &&other);
+  //! Copies \p other's k, values, pairs and pairing state.
+  FeatureLineDistortion &operator=(const FeatureLineDistortion &other);
+  //! Moves \p other's state in; \p other stays a valid feature.
+  FeatureLineDistortion &operator=(FeatureLineDistortion &&other);
+  //! Frees the pair buffers.
+  ~FeatureLineDistortion() override;
 
   /*!
     \brief Number of pairs per keypoint k (dimensionless): the sums run over about \f$ n k \f$ pairs,
-    each keypoint paired with its k successors on the hash ring of LineDistortionPairSelection; all
-    \f$ n(n-1)/2 \f$ pairs when \f$ n \le 2k+1 \f$ or k = LineDistortionMoments::kAllPairs (0).
-    Default LineDistortionMoments::kDefaultPairsPerKeypoint. buildFrom() gives the desired feature the
-    current feature's k, so that its own interaction() uses the same pairs.
+    each keypoint paired with its k successors on a hash ring of the reference keypoints (so it appears
+    in 2k pairs); all \f$ n(n-1)/2 \f$ pairs when \f$ n \le 2k+1 \f$ or k = kAllPairs (0).
+    Default kDefaultPairsPerKeypoint. buildFrom() gives the desired feature the current feature's k,
+    so that its own interaction() uses the same pairs.
+    \param k >= 1, or kAllPairs.
   */
-  void setPairsPerKeypoint(std::size_t k) { m_moments.setPairsPerKeypoint(k); }
+  void setPairsPerKeypoint(std::size_t k);
   //! k, see setPairsPerKeypoint().
-  std::size_t pairsPerKeypoint() const { return m_moments.pairsPerKeypoint(); }
-  //! The pairs of the last build (input indices of its correspondences).
-  const LineDistortionPairSelection &pairs() const { return m_moments.pairs(); }
+  std::size_t pairsPerKeypoint() const;
 
   //! Builds s and its desired pair from prepared correspondences (\p desired takes this feature's k).
   void buildFrom(const AlignedCorrespondences &aligned, FeatureLineDistortion &desired);
@@ -78,15 +101,17 @@ public:
   //! Draws two bars from the principal point, along y for f_alpha and x for f_beta, of length |f| (scaled).
   void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
-  //! A new zero feature with the same k.
-  //! A new zero feature of the same kind and pair count (what vpServo::addFeature(s) needs).
+  //! A new zero feature of the same kind and pair count k (what vpServo::addFeature(s) needs).
   FeatureLineDistortion *duplicate() const override;
 
 private:
+  friend struct detail::FeatureAccess; // the tests read the pairs of the last build (src/features/FeatureAccess.h)
+  struct Impl;                         // the moments and their pairs (src/features/FeatureLineDistortion.cpp)
+
   //! Checks the count and the spread of the current points.
   static void checkPoints(const AlignedCorrespondences &aligned);
 
-  LineDistortionMoments m_moments;
+  std::unique_ptr<Impl> m_impl; // allocated by every constructor, never null
 };
 
 } // namespace siftvs

@@ -18,7 +18,7 @@ namespace siftvs
   wrap-safe mean orientation difference of AlignedCorrespondences. The error is wrapped into
   (-pi, pi]: \f$ e = \Delta \f$.
 
-  Interaction: \f$ L = \frac1n\sum_i L_{\varphi_i} \f$ (KeypointKinematics), about
+  Interaction: \f$ L = \frac1n\sum_i L_{\varphi_i} \f$ (docs/features.md, "Keypoint attributes"), about
   \f$ [0, 0, 0, \epsilon, \epsilon, -1] \f$: a camera rotation \f$ \omega_z > 0 \f$ turns the keypoints
   by \f$ -\omega_z \f$; perspective adds small \f$ \omega_x, \omega_y \f$ (and, on tilted planes,
   translation) terms.

@@ -29,7 +29,7 @@ enum class ScaleMode
   \brief Mean scale \f$ f_z \f$ (dim 1; normalized units, or their log).
 
   Current \f$ s = \frac1n\sum_i \sigma_i \f$, desired \f$ s^* = \frac1n\sum_i\hat\sigma_i \f$ over the
-  same correspondences. With the blob model \f$ \sigma = S/Z \f$ (KeypointKinematics):
+  same correspondences. With the blob model \f$ \sigma = S/Z \f$ (docs/features.md, "Keypoint attributes"):
   \f$ L = \frac1n\sum_i \sigma_i\,[0,\ 0,\ \rho_i,\ y_i,\ -x_i,\ 0] \f$ (Mean) or the same without the
   factor \f$ \sigma_i \f$ (LogMean). Moving towards the target (v_z > 0) increases the scales.
   Spread: \f$ L = \frac{1}{n\,m_2}\sum_i (\mathbf p_i - \bar{\mathbf p})^\top L_{\mathbf p_i} \f$,

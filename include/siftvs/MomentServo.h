@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,9 +21,10 @@
 #include <siftvs/FeatureMeanOrientation.h>
 #include <siftvs/FeatureMeanScale.h>
 #include <siftvs/FeatureWeightedCentroid.h>
-#include <siftvs/OutlierRejection.h>
-#include <siftvs/ScaleDepth.h>
+#include <siftvs/PlaneDepth.h>
+#include <siftvs/SiftPoint.h>
 #include <siftvs/TwistLimits.h>
+#include <siftvs/Types.h>
 
 namespace siftvs
 {
@@ -72,9 +74,10 @@ struct FeatureRow
 enum class DepthMode
 {
   ConstantDesired, //!< \f$ Z = Z^* \f$ (the usual IBVS choice)
-  ScaleRatio,      //!< a constant from the SIFT scale ratios, robustly (ScaleDepthEstimator::constant())
-  ScalePlane, //!< a plane fitted robustly to the keypoints' depths from their scale ratios (ScaleDepthEstimator::plane())
-  UserPlane   //!< the plane given to setDepthPlane() (e.g. a simulator's ground truth: an oracle)
+  ScaleRatio,      //!< a constant from the SIFT scale ratios, robustly (the median log ratio)
+  ScalePlane,      //!< a plane fitted robustly to the keypoints' depths from their scale ratios (reweighted least
+                   //!< squares, Tukey's biweight), or the ScaleRatio constant where the plane is ill-conditioned
+  UserPlane        //!< the plane given to setDepthPlane() (e.g. a simulator's ground truth: an oracle)
 };
 
 /*!
@@ -110,6 +113,16 @@ public:
 
   //! A servo for \p scheme with \p controller; gain 0.5 1/s, Z* = 0.3 m, constant depth.
   explicit MomentServo(Scheme scheme, Controller controller = Controller::FullInteraction);
+  //! A copy: settings, features, depth and outlier state, and the last results.
+  MomentServo(const MomentServo &other);
+  //! Moves \p other's state in; \p other stays a valid servo.
+  MomentServo(MomentServo &&other);
+  //! Copies \p other's settings, features, depth and outlier state, and the last results.
+  MomentServo &operator=(const MomentServo &other);
+  //! Moves \p other's state in; \p other stays a valid servo.
+  MomentServo &operator=(MomentServo &&other);
+  //! Frees the feature sets and buffers.
+  ~MomentServo();
 
   //! Gain \f$ \lambda \f$ (1/s, > 0).
   void setLambda(double lambda);
@@ -122,13 +135,9 @@ public:
   //! Depth of the target at the desired pose along the optical axis (m, > 0).
   void setDesiredDepth(double Zstar);
   //! Depth model for L.
-  void setDepthMode(DepthMode mode) { m_depthMode = mode; }
+  void setDepthMode(DepthMode mode);
   //! Plane for DepthMode::UserPlane, in the current camera frame (required before that mode is used).
-  void setDepthPlane(const PlaneDepth &plane)
-  {
-    m_userPlane = plane;
-    m_userPlaneSet = true;
-  }
+  void setDepthPlane(const PlaneDepth &plane);
   //! Speed limits (m/s, rad/s, > 0): the whole twist is scaled down so that both hold.
   void setVelocityLimits(double maxLinear, double maxAngular);
   /*!
@@ -140,13 +149,14 @@ public:
   //! Normalization of the decoupled weights.
   void setWeightNormalization(WeightNormalization normalization);
   /*!
-    \brief Robust features: drop the correspondences that disagree with the set's consensus
-    (OutlierRejection) before every mean, so that each becomes a trimmed mean; the interaction
-    matrices are exact for the kept set. Off by default (the paper's plain means).
+    \brief Robust features: drop the correspondences that disagree with the set's consensus (robust
+    residuals of each keypoint's orientation change, scale ratio and position; docs/features.md)
+    before every mean, so that each becomes a trimmed mean; the interaction matrices are exact for
+    the kept set. Off by default (the paper's plain means).
   */
-  void setOutlierRejection(bool enabled) { m_rejectOutliers = enabled; }
+  void setOutlierRejection(bool enabled);
   //! Correspondences dropped as outliers in the last call (0 when rejection is off).
-  std::size_t lastRejected() const { return m_lastRejected; }
+  std::size_t lastRejected() const;
   //! The decoupled centroid's hand-over to the plain one (FeatureWeightedCentroid::setHandOver).
   void setCentroidHandOver(double start, double end);
   /*!
@@ -157,9 +167,9 @@ public:
   void setMinWeightSum(double minWeightSum);
   /*!
     \brief Partners per keypoint of the line-distortion sums (6DOF): each desired keypoint is paired with
-    \p k others by a rule of the reference keypoints only (LineDistortionPairSelection), O(n k);
-    LineDistortionMoments::kAllPairs (0) gives the paper's n(n-1)/2 pairs. Default
-    LineDistortionMoments::kDefaultPairsPerKeypoint.
+    \p k others by a rule of the reference keypoints only (FeatureLineDistortion::setPairsPerKeypoint),
+    O(n k); FeatureLineDistortion::kAllPairs (0) gives the paper's n(n-1)/2 pairs. Default
+    FeatureLineDistortion::kDefaultPairsPerKeypoint.
   */
   void setLineDistortionPairsPerKeypoint(std::size_t k);
 
@@ -172,89 +182,43 @@ public:
   const vpColVector &computeControlLaw(const Correspondences &correspondences);
 
   //! Error e = s - s* of the last successful call (4 or 6 rows, angles wrapped; zeros before the first).
-  const vpColVector &error() const { return m_errorOut; }
+  const vpColVector &error() const;
   //! Interaction matrix of that error (4x6 or 6x6).
   vpMatrix interaction() const;
   //! Twist returned by the last successful call (6).
-  const vpColVector &velocity() const { return m_twist; }
+  const vpColVector &velocity() const;
   //! Row \p k (< dimension()) of error() and interaction().
   const FeatureRow &row(unsigned int k) const;
   //! Names of the rows of error(), in order.
   std::vector<std::string> featureNames() const;
   //! Gain \f$ \lambda \f$ (1/s).
-  double lambda() const { return m_lambda; }
+  double lambda() const;
   //! The smallest relative feature gain of the rows in use (setFeatureGains; 1 by default).
-  double minFeatureGain() const { return m_featureGains.head(m_dimension).minCoeff(); }
+  double minFeatureGain() const;
   //! True when the last twist was scaled down to the limits.
-  bool velocitySaturated() const { return m_saturated; }
+  bool velocitySaturated() const;
   //! Wall-clock time (ms) of the last call spent on the features and L, then on the control law.
-  std::pair<double, double> lastTimings() const { return {m_featuresMs, m_controlMs}; }
+  std::pair<double, double> lastTimings() const;
   //! Depth (m) at the principal point used in the last call.
-  double lastDepth() const { return m_lastDepth; }
+  double lastDepth() const;
   //! The depth plane used in the last call (current camera frame).
-  const PlaneDepth &lastDepthPlane() const { return m_lastPlane; }
+  const PlaneDepth &lastDepthPlane() const;
   //! 4 or 6.
-  unsigned int dimension() const { return m_dimension; }
+  unsigned int dimension() const;
   //! Fewest correspondences a scheme accepts (4 in 4DOF, 5 in 6DOF).
   static std::size_t minimumCorrespondences(Scheme scheme);
 
   //! The centroid feature of the last successful call (weights for logging).
-  const FeatureWeightedCentroid &centroid() const { return m_sets[m_committed].centroid; }
+  const FeatureWeightedCentroid &centroid() const;
   //! Scheme in use.
-  Scheme scheme() const { return m_scheme; }
+  Scheme scheme() const;
   //! Controller in use.
-  Controller controller() const { return m_controller; }
+  Controller controller() const;
 
 private:
-  //! Depth plane for this call.
-  PlaneDepth depthFor(const Correspondences &correspondences);
-  //! The one-to-one controller's twist on the controlled axes from the square L and the error.
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>
-  oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> &Lc,
-                const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> &e) const;
+  class Impl; // settings, depth estimator, outlier rejection, the two feature sets, last results (MomentServo.cpp)
 
-  Scheme m_scheme;
-  Controller m_controller;
-  unsigned int m_dimension;
-  double m_lambda = 0.5;
-  Eigen::Matrix<double, 6, 1> m_featureGains = Eigen::Matrix<double, 6, 1>::Ones();
-  double m_Zstar = 0.3;
-  DepthMode m_depthMode = DepthMode::ConstantDesired;
-  ScaleDepthEstimator m_scaleDepth;
-  OutlierRejection m_rejection;
-  bool m_rejectOutliers = false;
-  std::size_t m_lastRejected = 0;
-  PlaneDepth m_userPlane = PlaneDepth::constant(0.3);
-  bool m_userPlaneSet = false;
-  double m_maxLinear = kDefaultMaxLinearSpeed;
-  double m_maxAngular = kDefaultMaxAngularSpeed;
-  double m_handOverStart = FeatureWeightedCentroid::kDefaultHandOverStart;
-  double m_handOverEnd = FeatureWeightedCentroid::kDefaultMinWeightSum;
-
-  //! Everything one call builds. Two sets: a call builds into the other one and commits by
-  //! switching, so a call that throws leaves the last good set (and allocates nothing once warm).
-  struct FeatureSet
-  {
-    AlignedCorrespondences aligned;
-    FeatureWeightedCentroid centroid, centroidStar;
-    FeatureMeanScale scale, scaleStar;
-    FeatureLineDistortion distortion, distortionStar;
-    FeatureMeanOrientation orientation, orientationStar;
-  };
-  //! The current (or desired) feature of a set that a row reads.
-  static const SiftFeature &featureOf(const FeatureSet &set, FeatureKind kind, bool desired);
-
-  std::array<FeatureSet, 2> m_sets;
-  std::size_t m_committed = 0;
-
-  Eigen::Matrix<double, 6, 6> m_L = Eigen::Matrix<double, 6, 6>::Zero();
-  vpColVector m_errorOut;                    // error(), dimension() rows
-  vpColVector m_twist = vpColVector(6, 0.0); // velocity(), returned by computeControlLaw()
-  bool m_saturated = false;
-  double m_lastDepth = 0.0;
-  PlaneDepth m_lastPlane;
-  double m_featuresMs = 0.0;
-  double m_controlMs = 0.0;
+  std::unique_ptr<Impl> m_impl; // allocated by every constructor, never null
 };
 
 } // namespace siftvs

@@ -16,8 +16,8 @@
 #include <visp3/visual_features/vpBasicFeature.h>
 
 #include <siftvs/AlignedCorrespondences.h>
-#include <siftvs/KeypointKinematics.h>
 #include <siftvs/PlaneDepth.h>
+#include <siftvs/Types.h>
 
 namespace siftvs
 {

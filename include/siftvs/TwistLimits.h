@@ -1,18 +1,16 @@
 /*!
   \file TwistLimits.h
-  \brief Speed limits for a camera twist that keep its direction.
+  \brief Speed limits for a camera twist (siftvs::Twist, Types.h) that keep its direction.
 */
 #ifndef SIFTVS_TWISTLIMITS_H
 #define SIFTVS_TWISTLIMITS_H
 
-#include <Eigen/Core>
 #include <visp3/core/vpColVector.h>
+
+#include <siftvs/Types.h>
 
 namespace siftvs
 {
-
-//! A camera twist (vx, vy, vz, wx, wy, wz): m/s and rad/s.
-using Twist = Eigen::Matrix<double, 6, 1>;
 
 /*!
   \brief Scales the whole twist \p v (m/s, rad/s) by one factor so that |(vx, vy, vz)| <=

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <string>
 
-#include <siftvs/CorrespondenceChecks.h>
 #include <siftvs/Exception.h>
+
+#include "CorrespondenceChecks.h"
+#include "KeypointKinematics.h"
 
 namespace siftvs
 {

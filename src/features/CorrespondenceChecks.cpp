@@ -1,4 +1,4 @@
-#include <siftvs/CorrespondenceChecks.h>
+#include "CorrespondenceChecks.h"
 
 #include <cmath>
 #include <string>

@@ -1,11 +1,15 @@
 #include <siftvs/FeatureLineDistortion.h>
 
 #include <string>
+#include <utility>
 
 #include <visp3/core/vpDisplay.h>
 
-#include <siftvs/CorrespondenceChecks.h>
 #include <siftvs/Exception.h>
+
+#include "CorrespondenceChecks.h"
+#include "FeatureAccess.h"
+#include "LineDistortionMoments.h"
 
 namespace siftvs
 {
@@ -25,11 +29,64 @@ void drawDistortion(const vpCameraParameters &cam, const Image &I, double alpha,
                          thickness);
 }
 
+static_assert(FeatureLineDistortion::kAllPairs == LineDistortionMoments::kAllPairs, "one meaning of k = 0");
+static_assert(FeatureLineDistortion::kDefaultPairsPerKeypoint == LineDistortionMoments::kDefaultPairsPerKeypoint,
+              "one default k");
+
 } // namespace
 
 
+// the moments of the last build (and of the desired side's own interaction())
+struct FeatureLineDistortion::Impl
+{
+  LineDistortionMoments moments;
+};
+
+
 // a zero feature of dimension 2
-FeatureLineDistortion::FeatureLineDistortion() { init(); }
+FeatureLineDistortion::FeatureLineDistortion() : m_impl(std::make_unique<Impl>()) { init(); }
+
+
+// a member-wise copy, the Impl deep-copied
+FeatureLineDistortion::FeatureLineDistortion(const FeatureLineDistortion &other)
+  : SiftFeature(other), m_impl(std::make_unique<Impl>(*other.m_impl))
+{}
+
+
+// member-wise move into a new Impl, so that other keeps a (moved-from) Impl and stays usable
+FeatureLineDistortion::FeatureLineDistortion(FeatureLineDistortion &&other)
+  : SiftFeature(std::move(other)), m_impl(std::make_unique<Impl>(std::move(*other.m_impl)))
+{}
+
+
+// member-wise copy assignment: no new Impl
+FeatureLineDistortion &FeatureLineDistortion::operator=(const FeatureLineDistortion &other)
+{
+  SiftFeature::operator=(other);
+  *m_impl = *other.m_impl;
+  return *this;
+}
+
+
+// member-wise move assignment: no new Impl
+FeatureLineDistortion &FeatureLineDistortion::operator=(FeatureLineDistortion &&other)
+{
+  SiftFeature::operator=(std::move(other));
+  *m_impl = std::move(*other.m_impl);
+  return *this;
+}
+
+
+// frees the Impl
+FeatureLineDistortion::~FeatureLineDistortion() = default;
+
+
+// pairs per keypoint of the sums
+void FeatureLineDistortion::setPairsPerKeypoint(std::size_t k) { m_impl->moments.setPairsPerKeypoint(k); }
+
+
+// k
+std::size_t FeatureLineDistortion::pairsPerKeypoint() const { return m_impl->moments.pairsPerKeypoint(); }
 
 
 // dimension 2
@@ -51,14 +108,15 @@ void FeatureLineDistortion::checkPoints(const AlignedCorrespondences &aligned)
 void FeatureLineDistortion::buildFrom(const AlignedCorrespondences &aligned, FeatureLineDistortion &desired)
 {
   checkPoints(aligned);
-  m_moments.compute(aligned);
+  LineDistortionMoments &moments = m_impl->moments;
+  moments.compute(aligned);
   desired.setPairsPerKeypoint(pairsPerKeypoint()); // its interaction() must select the same pairs
-  s[0] = m_moments.alpha();
-  s[1] = m_moments.beta();
-  setErrorRow(0, m_moments.alphaInteraction());
-  setErrorRow(1, m_moments.betaInteraction());
-  desired.s[0] = m_moments.desiredAlpha();
-  desired.s[1] = m_moments.desiredBeta();
+  s[0] = moments.alpha();
+  s[1] = moments.beta();
+  setErrorRow(0, moments.alphaInteraction());
+  setErrorRow(1, moments.betaInteraction());
+  desired.s[0] = moments.desiredAlpha();
+  desired.s[1] = moments.desiredBeta();
   pairWith(aligned, desired);
 }
 
@@ -77,8 +135,9 @@ vpMatrix FeatureLineDistortion::interaction(unsigned int select)
   checkBuilt("FeatureLineDistortion::interaction");
   std::array<Row6, 2> L = {errorInteractionRow(0), errorInteractionRow(1)};
   if (isDesired()) {
-    m_moments.compute(desiredView());
-    L = {m_moments.alphaInteraction(), m_moments.betaInteraction()};
+    LineDistortionMoments &moments = m_impl->moments;
+    moments.compute(desiredView());
+    L = {moments.alphaInteraction(), moments.betaInteraction()};
   }
   return selectRows(L.data(), select);
 }
@@ -113,6 +172,20 @@ FeatureLineDistortion *FeatureLineDistortion::duplicate() const
   auto *copy = new FeatureLineDistortion();
   copy->setPairsPerKeypoint(pairsPerKeypoint());
   return copy;
+}
+
+
+// the internals of a line-distortion feature
+const LineDistortionMoments &detail::FeatureAccess::moments(const FeatureLineDistortion &feature)
+{
+  return feature.m_impl->moments;
+}
+
+
+// the pairs of the last build
+const LineDistortionPairSelection &lineDistortionPairs(const FeatureLineDistortion &feature)
+{
+  return detail::FeatureAccess::moments(feature).pairs();
 }
 
 } // namespace siftvs

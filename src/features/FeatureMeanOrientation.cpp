@@ -6,6 +6,8 @@
 #include <visp3/core/vpDisplay.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include "KeypointKinematics.h"
+
 namespace siftvs
 {
 namespace

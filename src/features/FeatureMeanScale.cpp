@@ -6,6 +6,8 @@
 
 #include <visp3/core/vpDisplay.h>
 
+#include "KeypointKinematics.h"
+
 namespace siftvs
 {
 namespace

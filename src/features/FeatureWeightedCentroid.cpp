@@ -6,6 +6,8 @@
 #include <siftvs/Exception.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include "WeightedCentroidAxis.h"
+
 namespace siftvs
 {
 namespace
@@ -24,12 +26,60 @@ void drawCentroid(const vpCameraParameters &cam, const Image &I, double x, doubl
 } // namespace
 
 
+// the axes of the last build and the scratch axes a build computes into
+struct FeatureWeightedCentroid::Impl
+{
+  WeightedCentroidAxis axisX;
+  WeightedCentroidAxis axisY;
+  WeightedCentroidAxis scratchX;
+  WeightedCentroidAxis scratchY;
+};
+
+
 // a zero feature of dimension 2
 FeatureWeightedCentroid::FeatureWeightedCentroid(Weighting weighting, WeightNormalization normalization)
-  : m_settings{weighting, normalization, kDefaultHandOverStart, kDefaultMinWeightSum}
+  : m_settings{weighting, normalization, kDefaultHandOverStart, kDefaultMinWeightSum}, m_impl(std::make_unique<Impl>())
 {
   init();
 }
+
+
+// a member-wise copy, the Impl deep-copied
+FeatureWeightedCentroid::FeatureWeightedCentroid(const FeatureWeightedCentroid &other)
+  : SiftFeature(other), m_settings(other.m_settings), m_impl(std::make_unique<Impl>(*other.m_impl))
+{}
+
+
+// member-wise move into a new Impl, so that other keeps a (moved-from) Impl and stays usable
+FeatureWeightedCentroid::FeatureWeightedCentroid(FeatureWeightedCentroid &&other)
+  : SiftFeature(std::move(other)),
+    m_settings(other.m_settings),
+    m_impl(std::make_unique<Impl>(std::move(*other.m_impl)))
+{}
+
+
+// member-wise copy assignment: no new Impl
+FeatureWeightedCentroid &FeatureWeightedCentroid::operator=(const FeatureWeightedCentroid &other)
+{
+  SiftFeature::operator=(other);
+  m_settings = other.m_settings;
+  *m_impl = *other.m_impl;
+  return *this;
+}
+
+
+// member-wise move assignment: no new Impl
+FeatureWeightedCentroid &FeatureWeightedCentroid::operator=(FeatureWeightedCentroid &&other)
+{
+  SiftFeature::operator=(std::move(other));
+  m_settings = other.m_settings;
+  *m_impl = std::move(*other.m_impl);
+  return *this;
+}
+
+
+// frees the Impl
+FeatureWeightedCentroid::~FeatureWeightedCentroid() = default;
 
 
 // 0 < end <= start <= 1
@@ -52,17 +102,18 @@ void FeatureWeightedCentroid::init() { initDimension(2); }
 void FeatureWeightedCentroid::buildFrom(const AlignedCorrespondences &aligned, FeatureWeightedCentroid &desired)
 {
   // compute into scratch axes and swap: a throw leaves the members untouched, no allocation once warm
-  m_scratchX.compute(aligned, CentroidAxis::X, m_settings);
-  m_scratchY.compute(aligned, CentroidAxis::Y, m_settings);
-  std::swap(m_axisX, m_scratchX);
-  std::swap(m_axisY, m_scratchY);
-  s[0] = m_axisX.value();
-  s[1] = m_axisY.value();
-  setErrorRow(0, m_axisX.errorInteraction());
-  setErrorRow(1, m_axisY.errorInteraction());
+  Impl &a = *m_impl;
+  a.scratchX.compute(aligned, CentroidAxis::X, m_settings);
+  a.scratchY.compute(aligned, CentroidAxis::Y, m_settings);
+  std::swap(a.axisX, a.scratchX);
+  std::swap(a.axisY, a.scratchY);
+  s[0] = a.axisX.value();
+  s[1] = a.axisY.value();
+  setErrorRow(0, a.axisX.errorInteraction());
+  setErrorRow(1, a.axisY.errorInteraction());
   desired.m_settings = m_settings; // its own interaction() at the desired pose uses them
-  desired.s[0] = m_axisX.desiredValue();
-  desired.s[1] = m_axisY.desiredValue();
+  desired.s[0] = a.axisX.desiredValue();
+  desired.s[1] = a.axisY.desiredValue();
   pairWith(aligned, desired);
 }
 
@@ -82,11 +133,34 @@ vpMatrix FeatureWeightedCentroid::interaction(unsigned int select)
   std::array<Row6, 2> L = {errorInteractionRow(0), errorInteractionRow(1)};
   if (isDesired()) {
     const AlignedCorrespondences &view = desiredView();
-    m_scratchX.compute(view, CentroidAxis::X, m_settings);
-    m_scratchY.compute(view, CentroidAxis::Y, m_settings);
-    L = {m_scratchX.errorInteraction(), m_scratchY.errorInteraction()};
+    Impl &a = *m_impl;
+    a.scratchX.compute(view, CentroidAxis::X, m_settings);
+    a.scratchY.compute(view, CentroidAxis::Y, m_settings);
+    L = {a.scratchX.errorInteraction(), a.scratchY.errorInteraction()};
   }
   return selectRows(L.data(), select);
+}
+
+
+// beta of each axis of the last build
+std::pair<double, double> FeatureWeightedCentroid::handOverFractions() const
+{
+  return {m_impl->axisX.handOverFraction(), m_impl->axisY.handOverFraction()};
+}
+
+
+// weights of f_x of the last build
+const std::vector<double> &FeatureWeightedCentroid::weightsX() const { return m_impl->axisX.weights(); }
+
+
+// weights of f_y of the last build
+const std::vector<double> &FeatureWeightedCentroid::weightsY() const { return m_impl->axisY.weights(); }
+
+
+// S_x, S_y of the last build
+std::pair<double, double> FeatureWeightedCentroid::rawWeightSums() const
+{
+  return {m_impl->axisX.rawWeightSum(), m_impl->axisY.rawWeightSum()};
 }
 
 

@@ -1,4 +1,4 @@
-#include <siftvs/KeypointKinematics.h>
+#include "KeypointKinematics.h"
 
 #include <cmath>
 

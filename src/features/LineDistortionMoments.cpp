@@ -1,4 +1,4 @@
-#include <siftvs/LineDistortionMoments.h>
+#include "LineDistortionMoments.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <siftvs/LineDistortionPairSelection.h>
+#include "LineDistortionPairSelection.h"
 
 #include <algorithm>
 #include <array>

@@ -7,9 +7,13 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include <siftvs/CorrespondenceChecks.h>
 #include <siftvs/Exception.h>
 #include <siftvs/TwistLimits.h>
+
+#include "CorrespondenceChecks.h"
+#include "KeypointKinematics.h"
+#include "OutlierRejection.h"
+#include "ScaleDepth.h"
 
 namespace siftvs
 {
@@ -46,11 +50,100 @@ constexpr std::array<FeatureRow, 6> kRows6Dof = {{{FeatureKind::Centroid, 0, "f_
                                                   {FeatureKind::Distortion, 1, "f_beta", false, 4},
                                                   {FeatureKind::Orientation, 0, "f_gamma", true, 5}}};
 
+
+// Everything one call builds. Two sets: a call builds into the other one and commits by
+// switching, so a call that throws leaves the last good set (and allocates nothing once warm).
+struct FeatureSet
+{
+  AlignedCorrespondences aligned;
+  FeatureWeightedCentroid centroid, centroidStar;
+  FeatureMeanScale scale, scaleStar;
+  FeatureLineDistortion distortion, distortionStar;
+  FeatureMeanOrientation orientation, orientationStar;
+};
+
+
+// the current (or desired) feature of a set that a row reads
+const SiftFeature &featureOf(const FeatureSet &set, FeatureKind kind, bool desired)
+{
+  switch (kind) {
+  case FeatureKind::Centroid:
+    return desired ? set.centroidStar : set.centroid;
+  case FeatureKind::Scale:
+    return desired ? set.scaleStar : set.scale;
+  case FeatureKind::Distortion:
+    return desired ? set.distortionStar : set.distortion;
+  case FeatureKind::Orientation:
+    break;
+  }
+  return desired ? set.orientationStar : set.orientation;
+}
+
 } // namespace
 
 
+// MomentServo's state and its work; the public class forwards to it. Copies and moves are member-wise.
+class MomentServo::Impl
+{
+public:
+  Impl(Scheme scheme, Controller controller);
+
+  // MomentServo's functions of the same names
+  void setLambda(double lambda);
+  void setFeatureGains(const vpColVector &gains);
+  void setDesiredDepth(double Zstar);
+  void setVelocityLimits(double maxLinear, double maxAngular);
+  void setScaleMode(ScaleMode mode);
+  void setWeightNormalization(WeightNormalization normalization);
+  void setCentroidHandOver(double start, double end);
+  void setMinWeightSum(double minWeightSum);
+  void setLineDistortionPairsPerKeypoint(std::size_t k);
+  const vpColVector &computeControlLaw(const Correspondences &correspondences);
+  vpMatrix interaction() const;
+  const FeatureRow &row(unsigned int k) const;
+  std::vector<std::string> featureNames() const;
+
+  // depth plane for this call
+  PlaneDepth depthFor(const Correspondences &correspondences);
+  // the one-to-one controller's twist on the controlled axes from the square L and the error
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>
+  oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> &Lc,
+                const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> &e) const;
+
+  Scheme m_scheme;
+  Controller m_controller;
+  unsigned int m_dimension;
+  double m_lambda = 0.5;
+  Eigen::Matrix<double, 6, 1> m_featureGains = Eigen::Matrix<double, 6, 1>::Ones();
+  double m_Zstar = 0.3;
+  DepthMode m_depthMode = DepthMode::ConstantDesired;
+  ScaleDepthEstimator m_scaleDepth;
+  OutlierRejection m_rejection;
+  bool m_rejectOutliers = false;
+  std::size_t m_lastRejected = 0;
+  PlaneDepth m_userPlane = PlaneDepth::constant(0.3);
+  bool m_userPlaneSet = false;
+  double m_maxLinear = kDefaultMaxLinearSpeed;
+  double m_maxAngular = kDefaultMaxAngularSpeed;
+  double m_handOverStart = FeatureWeightedCentroid::kDefaultHandOverStart;
+  double m_handOverEnd = FeatureWeightedCentroid::kDefaultMinWeightSum;
+
+  std::array<FeatureSet, 2> m_sets;
+  std::size_t m_committed = 0;
+
+  Eigen::Matrix<double, 6, 6> m_L = Eigen::Matrix<double, 6, 6>::Zero();
+  vpColVector m_errorOut;                    // error(), dimension() rows
+  vpColVector m_twist = vpColVector(6, 0.0); // velocity(), returned by computeControlLaw()
+  bool m_saturated = false;
+  double m_lastDepth = 0.0;
+  PlaneDepth m_lastPlane;
+  double m_featuresMs = 0.0;
+  double m_controlMs = 0.0;
+};
+
+
 // a servo with default gain, depth and limits
-MomentServo::MomentServo(Scheme scheme, Controller controller)
+MomentServo::Impl::Impl(Scheme scheme, Controller controller)
   : m_scheme(scheme), m_controller(controller), m_dimension(isSixDof(scheme) ? 6u : 4u), m_errorOut(m_dimension, 0.0)
 {
   setWeightNormalization(WeightNormalization::UnitSum);
@@ -58,7 +151,7 @@ MomentServo::MomentServo(Scheme scheme, Controller controller)
 
 
 // gain in 1/s
-void MomentServo::setLambda(double lambda)
+void MomentServo::Impl::setLambda(double lambda)
 {
   if (!(lambda > 0.0) || !std::isfinite(lambda)) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setLambda: the gain must be finite and > 0");
@@ -68,7 +161,7 @@ void MomentServo::setLambda(double lambda)
 
 
 // per-row gains (the diagonal of K)
-void MomentServo::setFeatureGains(const vpColVector &gains)
+void MomentServo::Impl::setFeatureGains(const vpColVector &gains)
 {
   if (gains.size() != m_dimension) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setFeatureGains: needs one gain per feature row");
@@ -83,7 +176,7 @@ void MomentServo::setFeatureGains(const vpColVector &gains)
 
 
 // desired depth in m
-void MomentServo::setDesiredDepth(double Zstar)
+void MomentServo::Impl::setDesiredDepth(double Zstar)
 {
   if (!(Zstar > 0.0) || !std::isfinite(Zstar)) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setDesiredDepth: Z* must be finite and > 0 m");
@@ -93,7 +186,7 @@ void MomentServo::setDesiredDepth(double Zstar)
 
 
 // speed limits in m/s and rad/s
-void MomentServo::setVelocityLimits(double maxLinear, double maxAngular)
+void MomentServo::Impl::setVelocityLimits(double maxLinear, double maxAngular)
 {
   if (!(maxLinear > 0.0) || !(maxAngular > 0.0)) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setVelocityLimits: limits must be > 0");
@@ -104,7 +197,7 @@ void MomentServo::setVelocityLimits(double maxLinear, double maxAngular)
 
 
 // f_z averaging mode for both sides
-void MomentServo::setScaleMode(ScaleMode mode)
+void MomentServo::Impl::setScaleMode(ScaleMode mode)
 {
   for (FeatureSet &set : m_sets) {
     set.scale = FeatureMeanScale(mode);
@@ -114,7 +207,7 @@ void MomentServo::setScaleMode(ScaleMode mode)
 
 
 // weight normalization of the centroid
-void MomentServo::setWeightNormalization(WeightNormalization normalization)
+void MomentServo::Impl::setWeightNormalization(WeightNormalization normalization)
 {
   for (FeatureSet &set : m_sets) {
     set.centroid = FeatureWeightedCentroid(weightingOf(m_scheme), normalization);
@@ -126,7 +219,7 @@ void MomentServo::setWeightNormalization(WeightNormalization normalization)
 
 
 // the centroid's hand-over to the plain centroid, both sides
-void MomentServo::setCentroidHandOver(double start, double end)
+void MomentServo::Impl::setCentroidHandOver(double start, double end)
 {
   if (!(end > 0.0 && end <= 1.0) || !(start >= end && start <= 1.0)) {
     throw Exception(Exception::Code::InvalidArgument,
@@ -142,7 +235,7 @@ void MomentServo::setCentroidHandOver(double start, double end)
 
 
 // the end of the hand-over (the start kept >= it)
-void MomentServo::setMinWeightSum(double minWeightSum)
+void MomentServo::Impl::setMinWeightSum(double minWeightSum)
 {
   if (!(minWeightSum > 0.0 && minWeightSum < m_handOverStart)) {
     throw Exception(Exception::Code::InvalidArgument,
@@ -154,7 +247,7 @@ void MomentServo::setMinWeightSum(double minWeightSum)
 
 
 // line-distortion partners per keypoint, both sides
-void MomentServo::setLineDistortionPairsPerKeypoint(std::size_t k)
+void MomentServo::Impl::setLineDistortionPairsPerKeypoint(std::size_t k)
 {
   for (FeatureSet &set : m_sets) {
     set.distortion.setPairsPerKeypoint(k);
@@ -168,7 +261,7 @@ std::size_t MomentServo::minimumCorrespondences(Scheme scheme) { return isSixDof
 
 
 // the depth plane for this call
-PlaneDepth MomentServo::depthFor(const Correspondences &correspondences)
+PlaneDepth MomentServo::Impl::depthFor(const Correspondences &correspondences)
 {
   switch (m_depthMode) {
   case DepthMode::ConstantDesired:
@@ -194,8 +287,8 @@ PlaneDepth MomentServo::depthFor(const Correspondences &correspondences)
 // reference frame with the twist expressed in the current camera frame (docs/features.md); the
 // other rows (f_z, f_gamma) use their diagonal element.
 Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>
-MomentServo::oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> &Lc,
-                           const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> &e) const
+MomentServo::Impl::oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> &Lc,
+                                 const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> &e) const
 {
   const char *who = "MomentServo: one-to-one controller";
   const unsigned int d = m_dimension;
@@ -225,7 +318,7 @@ MomentServo::oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dy
 
 
 // the row table of the scheme
-const FeatureRow &MomentServo::row(unsigned int k) const
+const FeatureRow &MomentServo::Impl::row(unsigned int k) const
 {
   if (k >= m_dimension) {
     throw Exception(Exception::Code::InvalidArgument,
@@ -236,7 +329,7 @@ const FeatureRow &MomentServo::row(unsigned int k) const
 
 
 // names of the rows, for logs
-std::vector<std::string> MomentServo::featureNames() const
+std::vector<std::string> MomentServo::Impl::featureNames() const
 {
   std::vector<std::string> names;
   for (unsigned int k = 0; k < m_dimension; ++k) {
@@ -246,25 +339,8 @@ std::vector<std::string> MomentServo::featureNames() const
 }
 
 
-// the feature a row reads, on the current or the desired side
-const SiftFeature &MomentServo::featureOf(const FeatureSet &set, FeatureKind kind, bool desired)
-{
-  switch (kind) {
-  case FeatureKind::Centroid:
-    return desired ? set.centroidStar : set.centroid;
-  case FeatureKind::Scale:
-    return desired ? set.scaleStar : set.scale;
-  case FeatureKind::Distortion:
-    return desired ? set.distortionStar : set.distortion;
-  case FeatureKind::Orientation:
-    break;
-  }
-  return desired ? set.orientationStar : set.orientation;
-}
-
-
 // features, stacked error and interaction, then the twist
-const vpColVector &MomentServo::computeControlLaw(const Correspondences &correspondences)
+const vpColVector &MomentServo::Impl::computeControlLaw(const Correspondences &correspondences)
 {
   const char *who = "MomentServo";
   const auto start = std::chrono::steady_clock::now();
@@ -345,7 +421,7 @@ const vpColVector &MomentServo::computeControlLaw(const Correspondences &corresp
 
 
 // the last interaction matrix, 4x6 or 6x6
-vpMatrix MomentServo::interaction() const
+vpMatrix MomentServo::Impl::interaction() const
 {
   vpMatrix L(m_dimension, 6);
   for (unsigned int k = 0; k < m_dimension; ++k) {
@@ -355,5 +431,137 @@ vpMatrix MomentServo::interaction() const
   }
   return L;
 }
+
+
+// MomentServo itself forwards to its Impl; a servo for scheme and controller
+MomentServo::MomentServo(Scheme scheme, Controller controller) : m_impl(std::make_unique<Impl>(scheme, controller)) {}
+
+
+// a member-wise copy, the Impl deep-copied
+MomentServo::MomentServo(const MomentServo &other) : m_impl(std::make_unique<Impl>(*other.m_impl)) {}
+
+
+// a new Impl moved into, so that other keeps a (moved-from) Impl and stays usable
+MomentServo::MomentServo(MomentServo &&other) : m_impl(std::make_unique<Impl>(std::move(*other.m_impl))) {}
+
+
+// member-wise, into the existing Impl
+MomentServo &MomentServo::operator=(const MomentServo &other)
+{
+  *m_impl = *other.m_impl;
+  return *this;
+}
+
+
+// member-wise, into the existing Impl
+MomentServo &MomentServo::operator=(MomentServo &&other)
+{
+  *m_impl = std::move(*other.m_impl);
+  return *this;
+}
+
+
+// frees the Impl
+MomentServo::~MomentServo() = default;
+
+
+void MomentServo::setLambda(double lambda) { m_impl->setLambda(lambda); }
+
+
+void MomentServo::setFeatureGains(const vpColVector &gains) { m_impl->setFeatureGains(gains); }
+
+
+void MomentServo::setDesiredDepth(double Zstar) { m_impl->setDesiredDepth(Zstar); }
+
+
+void MomentServo::setDepthMode(DepthMode mode) { m_impl->m_depthMode = mode; }
+
+
+void MomentServo::setDepthPlane(const PlaneDepth &plane)
+{
+  m_impl->m_userPlane = plane;
+  m_impl->m_userPlaneSet = true;
+}
+
+
+void MomentServo::setVelocityLimits(double maxLinear, double maxAngular)
+{
+  m_impl->setVelocityLimits(maxLinear, maxAngular);
+}
+
+
+void MomentServo::setScaleMode(ScaleMode mode) { m_impl->setScaleMode(mode); }
+
+
+void MomentServo::setWeightNormalization(WeightNormalization normalization)
+{
+  m_impl->setWeightNormalization(normalization);
+}
+
+
+void MomentServo::setOutlierRejection(bool enabled) { m_impl->m_rejectOutliers = enabled; }
+
+
+std::size_t MomentServo::lastRejected() const { return m_impl->m_lastRejected; }
+
+
+void MomentServo::setCentroidHandOver(double start, double end) { m_impl->setCentroidHandOver(start, end); }
+
+
+void MomentServo::setMinWeightSum(double minWeightSum) { m_impl->setMinWeightSum(minWeightSum); }
+
+
+void MomentServo::setLineDistortionPairsPerKeypoint(std::size_t k) { m_impl->setLineDistortionPairsPerKeypoint(k); }
+
+
+const vpColVector &MomentServo::computeControlLaw(const Correspondences &correspondences)
+{
+  return m_impl->computeControlLaw(correspondences);
+}
+
+
+const vpColVector &MomentServo::error() const { return m_impl->m_errorOut; }
+
+
+vpMatrix MomentServo::interaction() const { return m_impl->interaction(); }
+
+
+const vpColVector &MomentServo::velocity() const { return m_impl->m_twist; }
+
+
+const FeatureRow &MomentServo::row(unsigned int k) const { return m_impl->row(k); }
+
+
+std::vector<std::string> MomentServo::featureNames() const { return m_impl->featureNames(); }
+
+
+double MomentServo::lambda() const { return m_impl->m_lambda; }
+
+
+double MomentServo::minFeatureGain() const { return m_impl->m_featureGains.head(m_impl->m_dimension).minCoeff(); }
+
+
+bool MomentServo::velocitySaturated() const { return m_impl->m_saturated; }
+
+
+std::pair<double, double> MomentServo::lastTimings() const { return {m_impl->m_featuresMs, m_impl->m_controlMs}; }
+
+
+double MomentServo::lastDepth() const { return m_impl->m_lastDepth; }
+
+
+const PlaneDepth &MomentServo::lastDepthPlane() const { return m_impl->m_lastPlane; }
+
+
+unsigned int MomentServo::dimension() const { return m_impl->m_dimension; }
+
+
+const FeatureWeightedCentroid &MomentServo::centroid() const { return m_impl->m_sets[m_impl->m_committed].centroid; }
+
+
+Scheme MomentServo::scheme() const { return m_impl->m_scheme; }
+
+
+Controller MomentServo::controller() const { return m_impl->m_controller; }
 
 } // namespace siftvs

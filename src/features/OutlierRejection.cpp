@@ -1,11 +1,11 @@
-#include <siftvs/OutlierRejection.h>
+#include "OutlierRejection.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
 
-#include <siftvs/KeypointKinematics.h>
+#include "KeypointKinematics.h"
 
 namespace siftvs
 {

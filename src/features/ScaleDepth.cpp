@@ -1,4 +1,4 @@
-#include <siftvs/ScaleDepth.h>
+#include "ScaleDepth.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,6 +5,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "KeypointKinematics.h"
+
 namespace siftvs
 {
 

@@ -1,4 +1,4 @@
-#include <siftvs/WeightedCentroidAxis.h>
+#include "WeightedCentroidAxis.h"
 
 #include <cmath>
 #include <string>

@@ -7,9 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <siftvs/AlignedCorrespondences.h>
-#include <siftvs/CorrespondenceChecks.h>
 #include <siftvs/Exception.h>
 #include <siftvs/FeatureWeightedCentroid.h>
+
+#include "CorrespondenceChecks.h"
 
 namespace siftvs
 {

@@ -1,6 +1,6 @@
 // Single-keypoint interaction rows (position, orientation, scale) against central finite
 // differences of SyntheticScene's ideal attributes, on fronto-parallel and tilted planes.
-#include <siftvs/KeypointKinematics.h>
+#include "KeypointKinematics.h"
 
 #include <cmath>
 #include <random>

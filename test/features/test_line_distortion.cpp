@@ -15,6 +15,7 @@
 
 #include <siftvs/Exception.h>
 
+#include "FeatureAccess.h"
 #include "FeatureFixtures.h"
 
 namespace siftvs
@@ -96,7 +97,7 @@ double checkRing(const RingEvaluation &eval, std::initializer_list<std::size_t> 
     const vpHomogeneousMatrix cMo = test::randomPose(rng, kMaxTiltDeg, kMaxRollDeg);
     FeatureLineDistortion s = withK(eval.k), sStar;
     s.buildFrom(eval.correspondences(scene, cdMo, cMo), SyntheticScene::planeInCamera(cMo), sStar);
-    EXPECT_EQ(s.pairs().kind(), expected) << "pose " << p << " (n = " << options.count << ")";
+    EXPECT_EQ(lineDistortionPairs(s).kind(), expected) << "pose " << p << " (n = " << options.count << ")";
     const Eigen::MatrixXd analytic = test::toEigen(s.interaction());
     const Eigen::MatrixXd numeric = test::finiteDifferenceInteraction(
         [&](const vpHomogeneousMatrix &M) { return eval.error(scene, cdMo, M); }, cMo);
@@ -115,7 +116,7 @@ TEST(LineDistortion, AnalyticMatchesFiniteDifferences)
   // the shared check (n = 6, 12, 40, 150) with the default k: all pairs at 6 and 12, the ring above
   FeatureEvaluation<FeatureLineDistortion> eval{[] { return FeatureLineDistortion(); }};
   const double worst = checkAgainstFiniteDifferences(eval, kRandomPoses, kInteractionTolerance, 21);
-  std::cout << "[ line distortion ] default k = " << LineDistortionMoments::kDefaultPairsPerKeypoint
+  std::cout << "[ line distortion ] default k = " << FeatureLineDistortion::kDefaultPairsPerKeypoint
             << ": max relative error " << worst << std::endl;
 }
 
@@ -126,7 +127,7 @@ TEST(LineDistortion, AnalyticMatchesFiniteDifferencesOnTheRing)
     std::cout << "[ line distortion ] ring k = " << k << ", n = 150 and 400: max relative error " << worst << std::endl;
   }
   const double worst =
-      checkRing(RingEvaluation{LineDistortionMoments::kAllPairs}, {150, 400}, Kind::AllPairs, kRingPoses / 2, 32);
+      checkRing(RingEvaluation{FeatureLineDistortion::kAllPairs}, {150, 400}, Kind::AllPairs, kRingPoses / 2, 32);
   std::cout << "[ line distortion ] all pairs, n = 150 and 400: max relative error " << worst << std::endl;
 }
 
@@ -179,7 +180,7 @@ TEST(LineDistortion, RespondsToRotationsAboutXAndY)
   }
   const SyntheticScene scene(grid, std::vector<double>(grid.size(), 0.005), std::vector<double>(grid.size(), 0.2));
   const vpHomogeneousMatrix cdMo = frontoParallelPose(0.3);
-  FeatureLineDistortion s = withK(LineDistortionMoments::kAllPairs), sStar;
+  FeatureLineDistortion s = withK(FeatureLineDistortion::kAllPairs), sStar;
   s.buildFrom(scene.correspondences(cdMo, cdMo), PlaneDepth::constant(0.3), sStar);
   const vpMatrix L = s.interaction();
   EXPECT_GT(std::abs(L[0][3]), 1e-3); // small (second-order perspective) but present
@@ -208,13 +209,13 @@ TEST(LineDistortion, RespondsToRotationsAboutXAndY)
   }
   const SyntheticScene denseScene(dense, std::vector<double>(dense.size(), 0.005),
                                   std::vector<double>(dense.size(), 0.2));
-  FeatureLineDistortion d = withK(LineDistortionMoments::kAllPairs), dStar;
+  FeatureLineDistortion d = withK(FeatureLineDistortion::kAllPairs), dStar;
   d.buildFrom(denseScene.correspondences(cdMo, cdMo), PlaneDepth::constant(0.3), dStar);
   const vpMatrix Ld = d.interaction();
-  for (std::size_t k : {std::size_t{4}, std::size_t{8}, LineDistortionMoments::kDefaultPairsPerKeypoint}) {
+  for (std::size_t k : {std::size_t{4}, std::size_t{8}, FeatureLineDistortion::kDefaultPairsPerKeypoint}) {
     FeatureLineDistortion r = withK(k), rStar;
     r.buildFrom(denseScene.correspondences(cdMo, cdMo), PlaneDepth::constant(0.3), rStar);
-    ASSERT_EQ(r.pairs().kind(), Kind::Ring) << "k " << k;
+    ASSERT_EQ(lineDistortionPairs(r).kind(), Kind::Ring) << "k " << k;
     const vpMatrix Lr = r.interaction();
     EXPECT_LT(std::abs(Lr[0][4]), kSubsetCrossCoupling * std::abs(Lr[0][3])) << "k " << k;
     EXPECT_LT(std::abs(Lr[1][3]), kSubsetCrossCoupling * std::abs(Lr[1][4])) << "k " << k;

@@ -14,6 +14,8 @@
 #include <siftvs/MomentServo.h>
 #include <siftvs/synthetic/SyntheticServoLoop.h>
 
+#include "FeatureAccess.h"
+
 namespace siftvs
 {
 using namespace siftvs::synthetic;
@@ -73,7 +75,7 @@ TEST(LineDistortionPairCount, NoiseAgainstAllPairs)
   noise.angle = kAngleNoise;
   const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
   const vpHomogeneousMatrix cMo = displacedPose(cdMo, 0.02, -0.01, 0.03, 0.1, -0.05, 0.4);
-  const std::size_t ks[] = {4, 8, 16, 32, LineDistortionMoments::kAllPairs};
+  const std::size_t ks[] = {4, 8, 16, 32, FeatureLineDistortion::kAllPairs};
   std::cout << "[ pair count ] std over " << kObservations
             << " noisy observations (0.5 px, 5 % scale, 0.05 rad), and as an angle std/|L_ii| (deg):\n"
             << "       n      k   pairs      std f_alpha   std f_beta   f_alpha/L (deg)  f_beta/L (deg)" << std::endl;
@@ -97,16 +99,16 @@ TEST(LineDistortionPairCount, NoiseAgainstAllPairs)
       const double sa = standardDeviation(alpha), sb = standardDeviation(beta);
       stdAlpha.push_back(sa);
       stdBeta.push_back(sb);
-      if (k == LineDistortionMoments::kAllPairs) {
+      if (k == FeatureLineDistortion::kAllPairs) {
         allAlpha = sa;
         allBeta = sb;
       }
-      std::cout << std::setw(8) << n << std::setw(7) << (k == LineDistortionMoments::kAllPairs ? 0 : k) << std::setw(8)
-                << f.pairs().pairCount() << std::setw(16) << std::setprecision(3) << sa << std::setw(13) << sb
-                << std::setw(17) << sa / Laa / kDeg << std::setw(16) << sb / Lbb / kDeg << std::endl;
+      std::cout << std::setw(8) << n << std::setw(7) << (k == FeatureLineDistortion::kAllPairs ? 0 : k) << std::setw(8)
+                << lineDistortionPairs(f).pairCount() << std::setw(16) << std::setprecision(3) << sa << std::setw(13)
+                << sb << std::setw(17) << sa / Laa / kDeg << std::setw(16) << sb / Lbb / kDeg << std::endl;
     }
     for (std::size_t i = 0; i < stdAlpha.size(); ++i) {
-      if (ks[i] == LineDistortionMoments::kDefaultPairsPerKeypoint) {
+      if (ks[i] == FeatureLineDistortion::kDefaultPairsPerKeypoint) {
         EXPECT_LT(stdAlpha[i], kMaxNoiseRatioDefault * allAlpha) << "n " << n;
         EXPECT_LT(stdBeta[i], kMaxNoiseRatioDefault * allBeta) << "n " << n;
       }
@@ -121,7 +123,7 @@ TEST(LineDistortionPairCount, ChangingMatchSetAgainstAllPairs)
   // keypoints' lines go)
   const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
   const vpHomogeneousMatrix cMo = displacedPose(cdMo, 0.02, -0.01, 0.03, 0.1, -0.05, 0.4);
-  const std::size_t ks[] = {4, 8, 16, 32, LineDistortionMoments::kAllPairs};
+  const std::size_t ks[] = {4, 8, 16, 32, FeatureLineDistortion::kAllPairs};
   std::cout << "[ pair count ] std over " << kObservations
             << " observations that each lose a random 10 % of the matches (ideal keypoints), and std/|L_ii| (deg):\n"
             << "       n      k      std f_alpha   std f_beta   f_alpha/L (deg)  f_beta/L (deg)" << std::endl;
@@ -154,16 +156,16 @@ TEST(LineDistortionPairCount, ChangingMatchSetAgainstAllPairs)
       const double sa = standardDeviation(alpha), sb = standardDeviation(beta);
       stdAlpha.push_back(sa);
       stdBeta.push_back(sb);
-      if (k == LineDistortionMoments::kAllPairs) {
+      if (k == FeatureLineDistortion::kAllPairs) {
         allAlpha = sa;
         allBeta = sb;
       }
-      std::cout << std::setw(8) << n << std::setw(7) << (k == LineDistortionMoments::kAllPairs ? 0 : k) << std::setw(16)
+      std::cout << std::setw(8) << n << std::setw(7) << (k == FeatureLineDistortion::kAllPairs ? 0 : k) << std::setw(16)
                 << std::setprecision(3) << sa << std::setw(13) << sb << std::setw(17) << sa / Laa / kDeg
                 << std::setw(16) << sb / Lbb / kDeg << std::endl;
     }
     for (std::size_t i = 0; i < stdAlpha.size(); ++i) {
-      if (ks[i] == LineDistortionMoments::kDefaultPairsPerKeypoint) {
+      if (ks[i] == FeatureLineDistortion::kDefaultPairsPerKeypoint) {
         EXPECT_LT(stdAlpha[i], kMaxDropoutRatioDefault * allAlpha) << "n " << n;
         EXPECT_LT(stdBeta[i], kMaxDropoutRatioDefault * allBeta) << "n " << n;
       }
@@ -179,7 +181,7 @@ TEST(LineDistortionPairCount, SixDofLoopsWithTheDefaultK)
                               {0.0, 0.0, 0.0, 15, 0, 0},        {0.0, 0.0, 0.0, 0, 15, 0},
                               {0.02, 0.0, 0.04, 0, 0, 25},      {0.03, -0.02, 0.02, 8, 8, -60}};
   const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
-  std::cout << "[ pair count ] k = " << LineDistortionMoments::kDefaultPairsPerKeypoint
+  std::cout << "[ pair count ] k = " << FeatureLineDistortion::kDefaultPairsPerKeypoint
             << ": iterations to 0.5 mm / 0.5 deg; residual |t| (mm), |theta u| (deg) after 60 iterations" << std::endl;
   for (std::size_t n : {80u, 300u, 1000u}) {
     const SyntheticScene s = scene(n);
@@ -221,7 +223,7 @@ TEST(LineDistortionPairCount, SixDofLoopUnderNoiseWithTheDefaultK)
   // iteration: the steady state (RMS over iterations 40..119 of 3 runs of the camera's distance to
   // the goal)
   const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
-  std::cout << "[ pair count ] k = " << LineDistortionMoments::kDefaultPairsPerKeypoint
+  std::cout << "[ pair count ] k = " << FeatureLineDistortion::kDefaultPairsPerKeypoint
             << ", noisy loop: RMS |t| (mm), |theta u| (deg), |theta_x, theta_y| (deg) over iterations 40..119 of 3 runs"
             << std::endl;
   for (std::size_t n : {300u, 1000u}) {

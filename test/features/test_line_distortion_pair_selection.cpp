@@ -2,7 +2,7 @@
 // current and desired sums, whatever the current keypoints and the input order), a match set that
 // loses 10 % of its keypoints keeps its pairs, all pairs for small n, duplicated reference keypoints,
 // well-mixed keys. (No allocation once warm: test_allocations, through FeatureLineDistortion.)
-#include <siftvs/LineDistortionPairSelection.h>
+#include "LineDistortionPairSelection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +20,8 @@
 
 #include <siftvs/FeatureLineDistortion.h>
 #include <siftvs/synthetic/SyntheticScene.h>
+
+#include "FeatureAccess.h"
 
 namespace siftvs
 {
@@ -161,9 +163,9 @@ TEST(LineDistortionPairSelection, SamePairsForCurrentAndDesiredSums)
   EXPECT_EQ(s.get_beta(), sStar.get_beta());
   EXPECT_EQ(sStar.pairsPerKeypoint(), kK);
   (void)sStar.interaction();
-  EXPECT_EQ(sStar.pairs().kind(), Kind::Ring);
-  EXPECT_EQ(sStar.pairs().order(), s.pairs().order());
-  EXPECT_EQ(s.pairs().order(), a.order());
+  EXPECT_EQ(lineDistortionPairs(sStar).kind(), Kind::Ring);
+  EXPECT_EQ(lineDistortionPairs(sStar).order(), lineDistortionPairs(s).order());
+  EXPECT_EQ(lineDistortionPairs(s).order(), a.order());
 }
 
 TEST(LineDistortionPairSelection, LosingTenPercentOfTheMatchesKeepsThePairs)

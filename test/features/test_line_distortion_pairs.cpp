@@ -1,7 +1,7 @@
 // The two kernels of the line-distortion pair loop (portable Eigen packets, AVX2 + FMA where the
 // CPU has it) give the same sums and gradients, including coincident pairs and row tails, over all
 // pairs and over the bands of a ring selection; and the band is the set of pairs it claims.
-#include "../../src/features/LineDistortionPairs.h"
+#include "LineDistortionPairs.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,6 +10,7 @@
 #include <siftvs/Exception.h>
 
 #include "FeatureFixtures.h"
+#include "KeypointKinematics.h"
 
 namespace siftvs
 {

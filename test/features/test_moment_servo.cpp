@@ -500,7 +500,7 @@ TEST(MomentServo, LineDistortionPairsAreForwardedToBothSides)
   const Correspondences c =
       scene.correspondences(displacedPose(cdMo, 0.01, -0.01, 0.02, 6 * kDeg, -4 * kDeg, 30 * kDeg), cdMo);
   std::vector<double> alphas;
-  for (std::size_t k : {LineDistortionMoments::kAllPairs, std::size_t{4}, std::size_t{16}}) {
+  for (std::size_t k : {FeatureLineDistortion::kAllPairs, std::size_t{4}, std::size_t{16}}) {
     MomentServo servo = makeServo(Scheme::Decoupled6Dof);
     servo.setLineDistortionPairsPerKeypoint(k);
     servo.computeControlLaw(c);

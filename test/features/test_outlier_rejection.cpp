@@ -1,7 +1,7 @@
 // OutlierRejection: keeps every correct correspondence of ideal views (tilted, rolled, moved),
 // removes nearly all injected wrong ones and almost no correct one, gives the set back whole when
 // most are wrong, and makes the decoupled servo converge with 20 % wrong correspondences.
-#include <siftvs/OutlierRejection.h>
+#include "OutlierRejection.h"
 
 #include <cmath>
 #include <random>

@@ -2,7 +2,7 @@
 // plane; with keypoint noise and wrong matches it stays close where a plain mean would not; it
 // falls back to a constant when the plane is not determined; and MomentServo's interaction matrix
 // with DepthMode::ScalePlane is exact for the plane it used (finite differences with that plane).
-#include <siftvs/ScaleDepth.h>
+#include "ScaleDepth.h"
 
 #include <cmath>
 #include <random>

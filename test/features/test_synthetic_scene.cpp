@@ -11,7 +11,8 @@
 #include <visp3/core/vpThetaUVector.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/KeypointKinematics.h>
+
+#include "KeypointKinematics.h"
 
 namespace siftvs
 {

@@ -9,9 +9,11 @@
 #include <visp3/vs/vpServo.h>
 
 #include <siftvs/FeatureLineDistortion.h>
-#include <siftvs/LineDistortionPairSelection.h>
 #include <siftvs/MomentServo.h>
 #include <siftvs/synthetic/SyntheticScene.h>
+
+#include "FeatureAccess.h"
+#include "LineDistortionPairSelection.h"
 
 
 namespace
@@ -74,7 +76,7 @@ void BM_LineDistortion(benchmark::State &state)
     s.buildFrom(aligned, sStar);
     benchmark::DoNotOptimize(s.get_alpha());
   }
-  state.counters["pairs"] = static_cast<double>(s.pairs().pairCount());
+  state.counters["pairs"] = static_cast<double>(siftvs::lineDistortionPairs(s).pairCount());
   state.SetComplexityN(state.range(0));
 }
 

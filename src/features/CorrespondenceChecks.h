@@ -1,9 +1,11 @@
 /*!
   \file CorrespondenceChecks.h
   \brief Input validation shared by every feature: counts, finite values, positive scales, spread.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_CORRESPONDENCECHECKS_H
-#define SIFTVS_CORRESPONDENCECHECKS_H
+#ifndef SIFTVS_SRC_FEATURES_CORRESPONDENCECHECKS_H
+#define SIFTVS_SRC_FEATURES_CORRESPONDENCECHECKS_H
 
 #include <cstddef>
 

@@ -6,19 +6,17 @@
   \f$ \mathbf v = (v_x, v_y, v_z, \omega_x, \omega_y, \omega_z) \f$ (m/s, rad/s) expressed in the
   current camera frame (x right, y down, z forward). The depth comes from a PlaneDepth,
   \f$ \rho = 1/Z = A x + B y + C \f$.
-*/
-#ifndef SIFTVS_KEYPOINTKINEMATICS_H
-#define SIFTVS_KEYPOINTKINEMATICS_H
 
-#include <Eigen/Core>
+  Internal to siftvs::features: beside its sources in src/features, not installed.
+*/
+#ifndef SIFTVS_SRC_FEATURES_KEYPOINTKINEMATICS_H
+#define SIFTVS_SRC_FEATURES_KEYPOINTKINEMATICS_H
 
 #include <siftvs/PlaneDepth.h>
+#include <siftvs/Types.h>
 
 namespace siftvs
 {
-
-using Row6 = Eigen::Matrix<double, 1, 6>;     //!< one interaction-matrix row
-using Matrix26 = Eigen::Matrix<double, 2, 6>; //!< interaction matrix of an image point (x; y)
 
 /*!
   \brief Interaction matrix of a normalized image point with inverse depth \p rho (1/m):

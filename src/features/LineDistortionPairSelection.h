@@ -2,9 +2,11 @@
   \file LineDistortionPairSelection.h
   \brief The keypoint pairs of the line-distortion sums: about n k pairs chosen from the reference
   (desired) keypoints only, instead of all n(n-1)/2.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_LINEDISTORTIONPAIRSELECTION_H
-#define SIFTVS_LINEDISTORTIONPAIRSELECTION_H
+#ifndef SIFTVS_SRC_FEATURES_LINEDISTORTIONPAIRSELECTION_H
+#define SIFTVS_SRC_FEATURES_LINEDISTORTIONPAIRSELECTION_H
 
 #include <cstddef>
 #include <cstdint>

@@ -2,9 +2,11 @@
   \file OutlierRejection.h
   \brief Wrong correspondences out before the means: robust residuals of each keypoint's
   orientation change, scale ratio and position against the set's own consensus.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_OUTLIERREJECTION_H
-#define SIFTVS_OUTLIERREJECTION_H
+#ifndef SIFTVS_SRC_FEATURES_OUTLIERREJECTION_H
+#define SIFTVS_SRC_FEATURES_OUTLIERREJECTION_H
 
 #include <cstddef>
 #include <vector>

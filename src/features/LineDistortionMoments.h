@@ -1,17 +1,20 @@
 /*!
   \file LineDistortionMoments.h
   \brief The line-distortion moments f_alpha, f_beta (paper eq. 5-6) and their exact interaction rows.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_LINEDISTORTIONMOMENTS_H
-#define SIFTVS_LINEDISTORTIONMOMENTS_H
+#ifndef SIFTVS_SRC_FEATURES_LINEDISTORTIONMOMENTS_H
+#define SIFTVS_SRC_FEATURES_LINEDISTORTIONMOMENTS_H
 
 #include <cstddef>
 
 #include <Eigen/Core>
 
 #include <siftvs/AlignedCorrespondences.h>
-#include <siftvs/KeypointKinematics.h>
-#include <siftvs/LineDistortionPairSelection.h>
+
+#include "KeypointKinematics.h"
+#include "LineDistortionPairSelection.h"
 
 namespace siftvs
 {

@@ -1,9 +1,11 @@
 /*!
   \file ScaleDepth.h
   \brief The current depth of the target from the SIFT scale ratios, robustly: a constant or a plane.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_SCALEDEPTH_H
-#define SIFTVS_SCALEDEPTH_H
+#ifndef SIFTVS_SRC_FEATURES_SCALEDEPTH_H
+#define SIFTVS_SRC_FEATURES_SCALEDEPTH_H
 
 #include <vector>
 

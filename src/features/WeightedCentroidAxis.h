@@ -1,10 +1,14 @@
 /*!
   \file WeightedCentroidAxis.h
   \brief One coordinate of the weighted centroid with dynamic weights (paper eq. 4, 12, 14-16),
-  its desired value and the exact interaction row of its error.
+  its desired value and the exact interaction row of its error; FeatureWeightedCentroid holds four
+  (the x and y axes and their scratch copies). Its settings (Weighting, WeightNormalization,
+  CentroidSettings) are public, in FeatureWeightedCentroid.h.
+
+  Internal to siftvs::features: beside its sources in src/features, not installed.
 */
-#ifndef SIFTVS_WEIGHTEDCENTROIDAXIS_H
-#define SIFTVS_WEIGHTEDCENTROIDAXIS_H
+#ifndef SIFTVS_SRC_FEATURES_WEIGHTEDCENTROIDAXIS_H
+#define SIFTVS_SRC_FEATURES_WEIGHTEDCENTROIDAXIS_H
 
 #include <cstddef>
 #include <vector>
@@ -12,51 +16,12 @@
 #include <Eigen/Core>
 
 #include <siftvs/AlignedCorrespondences.h>
-#include <siftvs/KeypointKinematics.h>
+#include <siftvs/FeatureWeightedCentroid.h>
+
+#include "KeypointKinematics.h"
 
 namespace siftvs
 {
-
-//! How the centroid weights are chosen.
-enum class Weighting
-{
-  Uniform,       //!< \f$ w_i = 1/n \f$: the conventional centroid of the earlier moment controller (coupled)
-  Decoupled4Dof, //!< eq. 12: f_x with \f$ \sum w_i x'_i = 0 \f$ (cancels v_z); f_y likewise with y'
-  Decoupled6Dof  //!< eq. 15-16: adds \f$ \sum w_i x'_i y'_i = 0 \f$ (cancels omega_x in f_x, omega_y in f_y)
-};
-
-/*!
-  \brief How the decoupled weights are scaled after the constrained minimisation.
-
-  The raw weights \f$ w^0 \f$ sum to \f$ S = \mathrm{var}(x')/\overline{x'^2} \f$ (4DOF), not to 1.
-*/
-enum class WeightNormalization
-{
-  UnitSum,     //!< \f$ w = w^0/S \f$: an affine combination, so \f$ \partial f/\partial v_x = -1/Z \f$ like a
-               //!< plain centroid whatever n is (the default; docs/features.md, "Weighted centroid")
-  PrintedEq14, //!< eq. 14 as printed, \f$ w = w^0 \sum_k |w^0_k| / n \f$: the gain then scales with about 1/n
-  None         //!< \f$ w = w^0 \f$
-};
-
-/*!
-  \brief The weighting of a centroid and its hand-over to the plain centroid.
-
-  The decoupled weights amplify the points' noise by about 1/S, S the raw weight sum, which falls
-  towards 0 as the matched points gather far from the principal point with little spread. With
-  UnitSum weights the centroid then hands over continuously to the plain (uniform) one: with
-  \f$ t = (S_{start} - S)/(S_{start} - S_{end}) \f$ clamped to [0, 1] and
-  \f$ \beta = t^2 (3 - 2t) \f$, \f$ e = (1-\beta)\,e_{dec} + \beta\,e_{uni} \f$: decoupled above
-  handOverStart, plain below handOverEnd, and back as the set recentres. Its interaction row is exact:
-  \f$ L = (1-\beta) L_{dec} + \beta L_{uni} + \beta'(S)\,(e_{uni} - e_{dec})\,L_S \f$. The other
-  normalizations have no hand-over: below handOverEnd they throw DegeneratePointSet.
-*/
-struct CentroidSettings
-{
-  Weighting weighting = Weighting::Decoupled4Dof;                   //!< the constraints on the weights
-  WeightNormalization normalization = WeightNormalization::UnitSum; //!< how the raw weights are scaled
-  double handOverStart = 0.2; //!< raw weight sum S below which the hand-over begins (dimensionless, <= 1)
-  double handOverEnd = 0.05;  //!< S below which the centroid is the plain one (> 0, <= handOverStart)
-};
 
 //! Which de-rotated coordinate a centroid axis aggregates.
 enum class CentroidAxis
