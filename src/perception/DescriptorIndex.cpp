@@ -1,4 +1,4 @@
-#include <siftvs/perception/DescriptorIndex.h>
+#include "DescriptorIndex.h"
 
 #include <algorithm>
 #include <cmath>

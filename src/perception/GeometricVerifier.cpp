@@ -1,4 +1,4 @@
-#include <siftvs/perception/GeometricVerifier.h>
+#include "GeometricVerifier.h"
 
 #include <algorithm>
 #include <cstddef>

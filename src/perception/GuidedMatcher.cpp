@@ -1,4 +1,4 @@
-#include <siftvs/perception/GuidedMatcher.h>
+#include "GuidedMatcher.h"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include <siftvs/perception/ImageInput.h>
+#include "ImageInput.h"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include <siftvs/perception/KeyPointConversion.h>
+#include "KeyPointConversion.h"
 
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-#include <siftvs/perception/KeyPointRescaling.h>
+#include "KeyPointRescaling.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include <siftvs/perception/PatchRefiner.h>
+#include "PatchRefiner.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <siftvs/perception/PointGrid.h>
+#include "PointGrid.h"
 
 #include <cmath>
 #include <string>

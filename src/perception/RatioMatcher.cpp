@@ -1,4 +1,4 @@
-#include <siftvs/perception/RatioMatcher.h>
+#include "RatioMatcher.h"
 
 #include <cmath>
 #include <limits>

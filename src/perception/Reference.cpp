@@ -1,12 +1,13 @@
-#include <siftvs/perception/Reference.h>
+#include "Reference.h"
 
 #include <chrono>
 #include <string>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/ImageInput.h>
-#include <siftvs/perception/KeyPointConversion.h>
-#include <siftvs/perception/SiftExtractor.h>
+
+#include "ImageInput.h"
+#include "KeyPointConversion.h"
+#include "SiftExtractor.h"
 
 namespace siftvs::perception
 {

@@ -1,4 +1,4 @@
-#include <siftvs/perception/SiftExtractor.h>
+#include "SiftExtractor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/KeyPointRescaling.h>
+
+#include "KeyPointRescaling.h"
 
 namespace siftvs::perception
 {

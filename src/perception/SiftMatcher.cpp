@@ -6,8 +6,16 @@
 #include <string>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/ImageInput.h>
-#include <siftvs/perception/KeyPointConversion.h>
+
+#include "GeometricVerifier.h"
+#include "GuidedMatcher.h"
+#include "ImageInput.h"
+#include "KeyPointConversion.h"
+#include "PatchRefiner.h"
+#include "RatioMatcher.h"
+#include "Reference.h"
+#include "SiftExtractor.h"
+#include "SiftMatcherInternals.h"
 
 namespace siftvs::perception
 {
@@ -87,9 +95,75 @@ std::string toString(FallbackReason reason)
   return "unknown";
 }
 
+/*!
+  What a SiftMatcher holds: its settings, the stages it runs, their per-frame buffers and the tracking state.
+  Allocated once by the matcher's constructor (and copied with it); every member function of SiftMatcher
+  that does work forwards to the one here of the same name.
+*/
+struct SiftMatcher::Impl
+{
+  //! The sub-objects validate their own options; px, py are checked here because normalization divides by them.
+  Impl(const vpCameraParameters &cam, const SiftOptions &siftOptions, const MatchOptions &matchOptions);
+
+  //! See SiftMatcher::setReference(std::shared_ptr<const Reference>).
+  void setReference(std::shared_ptr<const Reference> reference);
+  //! See SiftMatcher::resetTracking().
+  void resetTracking();
+  //! See SiftMatcher::referenceKeypoints().
+  const std::vector<cv::KeyPoint> &referenceKeypoints() const;
+  //! See SiftMatcher::lastPixelMatches().
+  std::vector<PixelMatch> lastPixelMatches() const;
+
+  //! Shared body of the match() overloads; \p conversionMs is the time already spent converting the input.
+  void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out);
+  //! Guided matching + verification + the acceptance checks; true when the frame counts as tracked.
+  bool tryTracked(const cv::Size &imageSize);
+  //! Full matching + verification; throws TooFewCorrespondences when too few survive.
+  void matchFull();
+  //! The homography predicted for this frame from the verified history.
+  cv::Matx33d predictedModel() const;
+  //! Refines every verified match into m_refinedMatches/m_refinedPatches; true when enough survive to be used.
+  bool refineMatches(const cv::Mat &gray);
+  //! Remembers this frame's verified model and inlier count for the next prediction.
+  void commitTracking(const cv::Size &imageSize);
+  //! Throws TooFewCorrespondences with the per-stage counts when \p count < \p needed.
+  void requireAtLeast(std::size_t count, std::size_t needed, const char *stage) const;
+
+  vpCameraParameters m_cam;
+  MatchOptions m_matchOptions;
+  SiftExtractor m_extractor;
+  RatioMatcher m_ratioMatcher;
+  IndexRatioMatcher m_indexMatcher;
+  GuidedMatcher m_guidedMatcher;
+  GeometricVerifier m_verifier;
+  PatchRefiner m_refiner;
+
+  std::shared_ptr<const Reference> m_reference;
+
+  cv::Mat m_grayBuffer; //!< colour-to-gray conversion buffer
+  std::vector<cv::KeyPoint> m_curKeypoints;
+  cv::Mat m_curDescriptors;
+  std::vector<std::pair<int, int>> m_matches;
+  cv::Mat m_model;
+  Correspondences m_corrBuffer;                      //!< output buffer swapped with the caller's vector
+  std::vector<std::pair<int, int>> m_refinedMatches; //!< the refined subset of m_matches (swapped in when used)
+  std::vector<RefinedPatch> m_refinedPatches;        //!< one per refined match
+  std::vector<cv::Point2d> m_refineTargets;          //!< per verified match: its reference keypoint, px
+  std::vector<PatchGuess> m_refineGuesses;           //!< its initial guess in the current image
+  std::vector<RefinedPatch> m_refineResults;         //!< its alignment (refined or not)
+  MatchStats m_stats;
+
+  // tracking state: the verified homographies of the last two frames (if they were consecutive successes)
+  int m_history = 0; //!< how many of m_H1, m_H2 are valid (0, 1 or 2)
+  cv::Matx33d m_H1;  //!< model of the previous frame
+  cv::Matx33d m_H2;  //!< model of the frame before it
+  std::size_t m_lastInliers = 0;
+  double m_lastPredictionErrorPx = 0.0; //!< of the previous frame, 0 when it had no prediction
+  cv::Matx33d m_prediction;             //!< this frame's prediction (valid when m_stats.guidedAttempted)
+};
+
 // the sub-objects validate their own options; px, py are checked here because normalization divides by them
-SiftMatcher::SiftMatcher(const vpCameraParameters &cam, const SiftOptions &siftOptions,
-                         const MatchOptions &matchOptions)
+SiftMatcher::Impl::Impl(const vpCameraParameters &cam, const SiftOptions &siftOptions, const MatchOptions &matchOptions)
   : m_cam(cam),
     m_matchOptions(validated(matchOptions)),
     m_extractor(siftOptions),
@@ -102,6 +176,12 @@ SiftMatcher::SiftMatcher(const vpCameraParameters &cam, const SiftOptions &siftO
   requirePositiveFocal(cam, "SiftMatcher");
 }
 
+// the whole state in one allocation, made here and never by match()
+SiftMatcher::SiftMatcher(const vpCameraParameters &cam, const SiftOptions &siftOptions,
+                         const MatchOptions &matchOptions)
+  : m_impl(std::make_unique<Impl>(cam, siftOptions, matchOptions))
+{}
+
 // camera and extraction settings come from the reference, so they match it by construction; both
 // arguments go through nonNull, as their evaluation order is unspecified (UBSan caught a null call)
 SiftMatcher::SiftMatcher(std::shared_ptr<const Reference> reference, const MatchOptions &matchOptions)
@@ -110,20 +190,53 @@ SiftMatcher::SiftMatcher(std::shared_ptr<const Reference> reference, const Match
   setReference(std::move(reference));
 }
 
+// defined here, where Impl is complete
+SiftMatcher::~SiftMatcher() = default;
+
+// a deep copy of the whole state: what the implicit copy did when the stages were held by value
+SiftMatcher::SiftMatcher(const SiftMatcher &other) : m_impl(std::make_unique<Impl>(*other.m_impl)) {}
+
+// memberwise into the existing state (its buffers are reused); a moved-from matcher gets a new one
+SiftMatcher &SiftMatcher::operator=(const SiftMatcher &other)
+{
+  if (this != &other) {
+    if (m_impl) {
+      *m_impl = *other.m_impl;
+    }
+    else {
+      m_impl = std::make_unique<Impl>(*other.m_impl);
+    }
+  }
+  return *this;
+}
+
+SiftMatcher::SiftMatcher(SiftMatcher &&other) = default;
+
+SiftMatcher &SiftMatcher::operator=(SiftMatcher &&other) = default;
+
 // ViSP overload: zero-copy view
 void SiftMatcher::setReference(const vpImage<unsigned char> &I)
 {
-  setReference(Reference::create(I, m_cam, m_extractor.options()));
+  setReference(Reference::create(I, m_impl->m_cam, m_impl->m_extractor.options()));
 }
 
 // OpenCV overload: gray pass-through or conversion inside Reference::create
 void SiftMatcher::setReference(const cv::Mat &image)
 {
-  setReference(Reference::create(image, m_cam, m_extractor.options()));
+  setReference(Reference::create(image, m_impl->m_cam, m_impl->m_extractor.options()));
 }
 
-// every check before the swap, so that a failure keeps the previous reference
 void SiftMatcher::setReference(std::shared_ptr<const Reference> reference)
+{
+  m_impl->setReference(std::move(reference));
+}
+
+bool SiftMatcher::hasReference() const { return m_impl->m_reference != nullptr; }
+
+std::shared_ptr<const Reference> SiftMatcher::reference() const { return m_impl->m_reference; }
+
+// every check before the swap, so that a failure keeps the previous reference
+void SiftMatcher::Impl::setReference(std::shared_ptr<const Reference> reference)
 {
   if (!reference) {
     throw Exception(Exception::Code::InvalidArgument, "SiftMatcher::setReference: the reference is null");
@@ -151,16 +264,36 @@ void SiftMatcher::setReference(std::shared_ptr<const Reference> reference)
   resetTracking();
 }
 
+void SiftMatcher::resetTracking() { m_impl->resetTracking(); }
+
 // the history is what predictions are made from
-void SiftMatcher::resetTracking()
+void SiftMatcher::Impl::resetTracking()
 {
   m_history = 0;
   m_lastInliers = 0;
   m_lastPredictionErrorPx = 0.0;
 }
 
+const MatchStats &SiftMatcher::lastStats() const { return m_impl->m_stats; }
+
+const std::vector<cv::KeyPoint> &SiftMatcher::referenceKeypoints() const { return m_impl->referenceKeypoints(); }
+
+const std::vector<cv::KeyPoint> &SiftMatcher::currentKeypoints() const { return m_impl->m_curKeypoints; }
+
+const std::vector<std::pair<int, int>> &SiftMatcher::lastMatches() const { return m_impl->m_matches; }
+
+std::vector<PixelMatch> SiftMatcher::lastPixelMatches() const { return m_impl->lastPixelMatches(); }
+
+const cv::Mat &SiftMatcher::lastModel() const { return m_impl->m_model; }
+
+const vpCameraParameters &SiftMatcher::cameraParameters() const { return m_impl->m_cam; }
+
+const SiftOptions &SiftMatcher::siftOptions() const { return m_impl->m_extractor.options(); }
+
+const MatchOptions &SiftMatcher::matchOptions() const { return m_impl->m_matchOptions; }
+
 // reference keypoints, or an empty list before any reference
-const std::vector<cv::KeyPoint> &SiftMatcher::referenceKeypoints() const
+const std::vector<cv::KeyPoint> &SiftMatcher::Impl::referenceKeypoints() const
 {
   return m_reference ? m_reference->keypoints() : kNoKeypoints;
 }
@@ -186,19 +319,19 @@ void SiftMatcher::match(const vpImage<unsigned char> &I, Correspondences &out)
 {
   const auto t0 = Clock::now();
   const cv::Mat gray = grayView(I);
-  matchGray(gray, msBetween(t0, Clock::now()), out);
+  m_impl->matchGray(gray, msBetween(t0, Clock::now()), out);
 }
 
 // OpenCV overload into a caller-owned vector
 void SiftMatcher::match(const cv::Mat &image, Correspondences &out)
 {
   const auto t0 = Clock::now();
-  const cv::Mat gray = toGray8(image, m_grayBuffer);
-  matchGray(gray, msBetween(t0, Clock::now()), out);
+  const cv::Mat gray = toGray8(image, m_impl->m_grayBuffer);
+  m_impl->matchGray(gray, msBetween(t0, Clock::now()), out);
 }
 
 // extract → tracked or full matching → normalized correspondences, with per-stage counts and times
-void SiftMatcher::matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out)
+void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out)
 {
   const auto tStart = Clock::now();
   if (!m_reference) {
@@ -267,7 +400,7 @@ void SiftMatcher::matchGray(const cv::Mat &gray, double conversionMs, Correspond
 }
 
 // constant image velocity when the last two frames were verified, else the last model
-cv::Matx33d SiftMatcher::predictedModel() const
+cv::Matx33d SiftMatcher::Impl::predictedModel() const
 {
   if (m_history >= 2 && m_matchOptions.tracking.constantVelocity) {
     return m_H1 * m_H2.inv() * m_H1;
@@ -276,7 +409,7 @@ cv::Matx33d SiftMatcher::predictedModel() const
 }
 
 // the three acceptance checks of TrackingOptions, in the order documented for FallbackReason
-bool SiftMatcher::tryTracked(const cv::Size &imageSize)
+bool SiftMatcher::Impl::tryTracked(const cv::Size &imageSize)
 {
   const TrackingOptions &t = m_matchOptions.tracking;
   m_prediction = predictedModel();
@@ -320,7 +453,7 @@ bool SiftMatcher::tryTracked(const cv::Size &imageSize)
 }
 
 // the whole reference: KD-tree or exhaustive ratio matching, then verification
-void SiftMatcher::matchFull()
+void SiftMatcher::Impl::matchFull()
 {
   const auto t0 = Clock::now();
   const RatioMatchCounts counts = m_matchOptions.fullMatcher == FullMatcher::KdTree
@@ -345,7 +478,7 @@ void SiftMatcher::matchFull()
 
 // each verified match: guess from the verified homography (a planar model, better than one keypoint's size and
 // angle) or from the keypoint pair, align, keep the accepted ones; too few → this frame stays unrefined
-bool SiftMatcher::refineMatches(const cv::Mat &gray)
+bool SiftMatcher::Impl::refineMatches(const cv::Mat &gray)
 {
   const auto t0 = Clock::now();
   m_refiner.setCurrent(gray);
@@ -388,7 +521,7 @@ bool SiftMatcher::refineMatches(const cv::Mat &gray)
 }
 
 // a verified homography extends the history; any other outcome (None, Fundamental) leaves nothing to predict from
-void SiftMatcher::commitTracking(const cv::Size &imageSize)
+void SiftMatcher::Impl::commitTracking(const cv::Size &imageSize)
 {
   if (m_matchOptions.geometry != Geometry::Homography || m_model.empty()) {
     resetTracking();
@@ -407,7 +540,7 @@ void SiftMatcher::commitTracking(const cv::Size &imageSize)
 }
 
 // the message carries every count so that a log line alone explains the failure
-void SiftMatcher::requireAtLeast(std::size_t count, std::size_t needed, const char *stage) const
+void SiftMatcher::Impl::requireAtLeast(std::size_t count, std::size_t needed, const char *stage) const
 {
   if (count >= needed) {
     return;
@@ -427,7 +560,7 @@ void SiftMatcher::requireAtLeast(std::size_t count, std::size_t needed, const ch
 }
 
 // positions only (the refined current one when refined); vpImagePoint takes (i, j) = (row v, column u)
-std::vector<PixelMatch> SiftMatcher::lastPixelMatches() const
+std::vector<PixelMatch> SiftMatcher::Impl::lastPixelMatches() const
 {
   std::vector<PixelMatch> out;
   out.reserve(m_matches.size());
@@ -444,6 +577,12 @@ std::vector<PixelMatch> SiftMatcher::lastPixelMatches() const
     out.push_back(PixelMatch{vpImagePoint(c.y, c.x), vpImagePoint(r.y, r.x)});
   }
   return out;
+}
+
+// the refined patches stay with the stage state: only the tests read them
+const std::vector<RefinedPatch> &SiftMatcherInternals::lastRefinedPatches(const SiftMatcher &matcher)
+{
+  return matcher.m_impl->m_refinedPatches;
 }
 
 } // namespace siftvs::perception

@@ -10,6 +10,8 @@
 #include <siftvs/control/RunScore.h>
 #include <siftvs/experiments/SimulatedServo.h>
 
+#include "Reference.h"
+
 namespace siftvs::experiments
 {
 namespace

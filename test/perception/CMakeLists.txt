@@ -2,12 +2,12 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d)
 
 add_library(siftvs_perception_testing STATIC SyntheticImages.cpp)
-target_link_libraries(siftvs_perception_testing PUBLIC siftvs::perception opencv_core opencv_imgproc)
+target_link_libraries(siftvs_perception_testing PUBLIC siftvs_perception_internal opencv_core opencv_imgproc)
 siftvs_set_warnings(siftvs_perception_testing)
 
 siftvs_add_gtest(test_perception_keypoint_conversion
   SOURCES test_keypoint_conversion.cpp
-  LIBS siftvs::perception opencv_core
+  LIBS siftvs_perception_internal opencv_core
   PROPERTIES LABELS perception)
 siftvs_add_gtest(test_perception_components
   SOURCES test_perception_components.cpp

@@ -8,7 +8,8 @@
 #include <visp3/core/vpCameraParameters.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/KeyPointConversion.h>
+
+#include "KeyPointConversion.h"
 
 namespace
 {

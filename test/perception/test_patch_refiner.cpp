@@ -14,9 +14,12 @@
 #include <opencv2/imgproc.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/KeyPointConversion.h>
-#include <siftvs/perception/PatchRefiner.h>
 #include <siftvs/perception/SiftMatcher.h>
+
+#include "KeyPointConversion.h"
+#include "PatchRefiner.h"
+#include "Reference.h"
+#include "SiftMatcherInternals.h"
 
 #include "SyntheticImages.h"
 #include "UnrefinedMatching.h"
@@ -843,7 +846,7 @@ TEST(PatchRefinerMatcher, LastMatchesDescribeTheRefinedOutput)
   EXPECT_EQ(s.refineStatus[static_cast<std::size_t>(RefineStatus::Refined)], s.refined);
   ASSERT_EQ(c.size(), s.refined);
   ASSERT_EQ(matcher.lastMatches().size(), c.size());
-  ASSERT_EQ(matcher.lastRefinedPatches().size(), c.size());
+  ASSERT_EQ(lastRefinedPatches(matcher).size(), c.size());
   const std::vector<PixelMatch> px = matcher.lastPixelMatches();
   ASSERT_EQ(px.size(), c.size());
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -920,7 +923,7 @@ TEST(PatchRefinerMatcher, TooFewRefinedFallsBackToTheDetections)
   const MatchStats &s = matcher.lastStats();
   EXPECT_TRUE(s.refineFallback);
   EXPECT_LT(s.refined, static_cast<std::size_t>(mo.minMatches));
-  EXPECT_TRUE(matcher.lastRefinedPatches().empty());
+  EXPECT_TRUE(lastRefinedPatches(matcher).empty());
   ASSERT_EQ(c.size(), expected.size());
   ASSERT_EQ(matcher.lastMatches(), plain.lastMatches());
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -937,7 +940,7 @@ TEST(PatchRefinerMatcher, OnByDefaultAndOffOnRequest)
   byDefault.setReference(pair.reference);
   const Correspondences refined = byDefault.match(pair.current);
   EXPECT_EQ(byDefault.lastStats().refined, refined.size());
-  EXPECT_EQ(byDefault.lastRefinedPatches().size(), refined.size());
+  EXPECT_EQ(lastRefinedPatches(byDefault).size(), refined.size());
 
   SiftMatcher off(cameraFor(kImage), SiftOptions(), unrefinedMatching());
   off.setReference(pair.reference);
@@ -947,7 +950,7 @@ TEST(PatchRefinerMatcher, OnByDefaultAndOffOnRequest)
   EXPECT_EQ(s.refineRejected, 0U);
   EXPECT_FALSE(s.refineFallback);
   EXPECT_EQ(s.refineMs, 0.0);
-  EXPECT_TRUE(off.lastRefinedPatches().empty());
+  EXPECT_TRUE(lastRefinedPatches(off).empty());
 }
 
 // --- cost ------------------------------------------------------------------------------------------

@@ -13,13 +13,14 @@
 #include <opencv2/imgproc.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/GeometricVerifier.h>
-#include <siftvs/perception/ImageInput.h>
-#include <siftvs/perception/KeyPointRescaling.h>
 #include <siftvs/perception/Options.h>
-#include <siftvs/perception/RatioMatcher.h>
-#include <siftvs/perception/SiftExtractor.h>
 #include <siftvs/perception/SiftMatcher.h>
+
+#include "GeometricVerifier.h"
+#include "ImageInput.h"
+#include "KeyPointRescaling.h"
+#include "RatioMatcher.h"
+#include "SiftExtractor.h"
 
 #include "SyntheticImages.h"
 #include "UnrefinedMatching.h"

@@ -11,13 +11,14 @@
 #include <opencv2/core.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/DescriptorIndex.h>
-#include <siftvs/perception/GeometricVerifier.h>
-#include <siftvs/perception/GuidedMatcher.h>
-#include <siftvs/perception/PointGrid.h>
-#include <siftvs/perception/RatioMatcher.h>
-#include <siftvs/perception/Reference.h>
-#include <siftvs/perception/SiftExtractor.h>
+
+#include "DescriptorIndex.h"
+#include "GeometricVerifier.h"
+#include "GuidedMatcher.h"
+#include "PointGrid.h"
+#include "RatioMatcher.h"
+#include "Reference.h"
+#include "SiftExtractor.h"
 
 #include "SyntheticImages.h"
 

@@ -9,8 +9,10 @@
 #include <visp3/core/vpImage.h>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/KeyPointConversion.h>
 #include <siftvs/perception/SiftMatcher.h>
+
+#include "KeyPointConversion.h"
+#include "Reference.h"
 
 #include "SyntheticImages.h"
 

@@ -13,6 +13,9 @@
 #include <siftvs/Exception.h>
 #include <siftvs/perception/SiftMatcher.h>
 
+#include "Reference.h"
+#include "SiftExtractor.h"
+
 #include "SyntheticImages.h"
 #include "UnrefinedMatching.h"
 

@@ -11,8 +11,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/perception/KeyPointConversion.h>
 #include <siftvs/perception/SiftMatcher.h>
+
+#include "KeyPointConversion.h"
+#include "Reference.h"
 
 #include "SyntheticImages.h"
 #include "UnrefinedMatching.h"

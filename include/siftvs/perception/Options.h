@@ -1,14 +1,15 @@
 /*!
   \file Options.h
   \brief Tuning knobs of siftvs::perception: SIFT extraction (accuracy/compute trade-off), matching, tracking,
-  photometric refinement.
+  photometric refinement; and the refinement outcomes (RefineStatus) that MatchStats counts.
 
   Every default is the measured choice of docs/perception.md ("Camera rate by default"); validate() states
-  the accepted ranges and the constructors of SiftMatcher, Reference and the building blocks call it.
+  the accepted ranges, and SiftMatcher's constructors (and the library's internal stages) call it.
 */
 #ifndef SIFTVS_PERCEPTION_OPTIONS_H
 #define SIFTVS_PERCEPTION_OPTIONS_H
 
+#include <cstddef>
 #include <string>
 
 namespace siftvs::perception
@@ -72,11 +73,11 @@ enum class Geometry
 //! \brief How full (unguided) matching searches the reference descriptors.
 enum class FullMatcher
 {
-  /*! Exact: every current descriptor against every reference one (RatioMatcher), with a true mutual check.
+  /*! Exact: every current descriptor against every reference one, with a true mutual check.
       Cost ∝ n_cur × n_ref (measured 23–47 ms for 1650 × 1673 descriptors). */
   Exhaustive,
   /*! Approximate: best-bin-first search of a KD-tree over the reference descriptors, built once with the
-      Reference (DescriptorIndex), MatchOptions::kdTreeChecks distance evaluations per query; mutualCheck
+      reference, MatchOptions::kdTreeChecks distance evaluations per query; mutualCheck
       becomes a one-to-one check. Measured at 640×480 (1650 × 1673 descriptors): ~20× cheaper than
       Exhaustive, 4 % fewer inliers. */
   KdTree
@@ -148,7 +149,7 @@ struct TrackingOptions
 };
 
 /*!
-  \brief Photometric refinement of every verified correspondence (PatchRefiner, docs/perception.md
+  \brief Photometric refinement of every verified correspondence (docs/perception.md,
   "Photometric refinement of the correspondences").
 
   The square patch of reference pixels around each reference keypoint is aligned into the current image by
@@ -198,6 +199,31 @@ struct RefineOptions
   */
   double maxPositionSigmaPx = 0.2;
 };
+
+/*!
+  \brief Outcome of the photometric refinement of one verified match (RefineOptions): Refined, or why the patch
+  was rejected. MatchStats::refineStatus counts them per frame.
+*/
+enum class RefineStatus
+{
+  Refined,             //!< converged and passed every check
+  BadGuess,            //!< the initial guess is not finite or its A has det <= 0
+  OutsideImage,        //!< a sample (or an interpolation tap of one) falls outside the reference or current image
+  FlatPatch,           //!< too little gradient (RefineOptions::minGradient) or singular normal equations
+  NoConvergence,       //!< no convergence within RefineOptions::maxIterations
+  ShiftTooLarge,       //!< the centre moved more than RefineOptions::maxShiftPx from the guess
+  ScaleChangeTooLarge, //!< sqrt(det A) changed by more than RefineOptions::maxScaleChange (or det A <= 0)
+  NonPositiveGain,     //!< gain <= 0 (contrast inverted: not the same surface)
+  LowCorrelation,      //!< ZNCC of the aligned patch below RefineOptions::minCorrelation (occlusion, wrong match)
+  Uncertain            //!< predicted position std above RefineOptions::maxPositionSigmaPx (noise on weak texture)
+};
+
+//! Number of RefineStatus values (size of per-status histograms, indexed by static_cast<std::size_t>(status)).
+constexpr std::size_t kRefineStatusCount = 10;
+
+//! Name of a status ("refined", "bad-guess", "outside-image", "flat-patch", "no-convergence", "shift-too-large",
+//! "scale-change-too-large", "non-positive-gain", "low-correlation", "uncertain"), for logs.
+std::string toString(RefineStatus status);
 
 /*!
   \brief Descriptor matching and outlier rejection settings.

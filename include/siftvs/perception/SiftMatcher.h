@@ -1,6 +1,10 @@
 /*!
   \file SiftMatcher.h
   \brief Reference-vs-current SIFT matching that returns siftvs::Correspondences for the servo, at camera rate.
+
+  The one class of siftvs::perception that programs use, with its statistics (MatchStats) and its settings
+  (Options.h). The stages it runs (extraction, descriptor search, guided matching, geometric verification,
+  photometric refinement) are internal to the library and held through a private implementation.
 */
 #ifndef SIFTVS_PERCEPTION_SIFTMATCHER_H
 #define SIFTVS_PERCEPTION_SIFTMATCHER_H
@@ -19,17 +23,14 @@
 #include <visp3/core/vpImagePoint.h>
 
 #include <siftvs/SiftPoint.h>
-#include <siftvs/perception/DescriptorIndex.h>
-#include <siftvs/perception/GeometricVerifier.h>
-#include <siftvs/perception/GuidedMatcher.h>
 #include <siftvs/perception/Options.h>
-#include <siftvs/perception/PatchRefiner.h>
-#include <siftvs/perception/RatioMatcher.h>
-#include <siftvs/perception/Reference.h>
-#include <siftvs/perception/SiftExtractor.h>
 
 namespace siftvs::perception
 {
+
+// The extracted reference view (keypoints, descriptors, search structures), internal to the library and
+// opaque here: SiftMatcher makes one in setReference() and hands it out through reference().
+class Reference;
 
 //! \brief Why a frame was fully matched instead of tracked (MatchStats::fallback).
 enum class FallbackReason
@@ -109,28 +110,29 @@ struct PixelMatch
   Pipeline per frame: grayscale → [downscale] → `cv::SIFT` on the whole image → keypoints back to
   full-resolution pixels → then either
   - tracked: predict the homography from the last verified ones, match each keypoint against the reference
-    keypoints predicted within a window (GuidedMatcher), verify; accepted only if the checks of
-    TrackingOptions pass, or
+    keypoints predicted within a window, verify; accepted only if the checks of TrackingOptions pass, or
   - full (first frame, after a failure, or when the tracked checks fail — MatchStats::fallback says why):
     ratio test [+ mutual/one-to-one check] against the whole reference (KD-tree or exhaustive), verify;
-  → siftvs::toSiftPoint() (normalized x right / y down, scale = size / px, angle in rad). Every returned
+  → siftvs::SiftPoint (normalized x right / y down, scale = size / px, angle in rad). Every returned
   correspondence carries the measured keypoints of both images, whichever way it was matched.
 
-  With MatchOptions::refine.enabled, every verified match is then refined by PatchRefiner (the reference
+  With MatchOptions::refine.enabled, every verified match is then refined photometrically (the reference
   keypoint's patch aligned into the current image, initial guess from the verified homography with
   Geometry::Homography, else from the keypoint pair): rejected ones are dropped, and the current side of each
-  returned correspondence is refinedSiftPoint() (where the reference keypoint's point is in the current
-  image, with the scale and angle of the aligned patch); the desired side is unchanged. If fewer than
-  minMatches are refined, the frame returns the unrefined correspondences (MatchStats::refineFallback).
+  returned correspondence is where the reference keypoint's point is in the current image, with the scale
+  and angle of the aligned patch; the desired side is unchanged. If fewer than minMatches are refined, the
+  frame returns the unrefined correspondences (MatchStats::refineFallback).
 
-  The reference is an immutable, shareable Reference: setReference(image) extracts one, setReference(ptr)
-  or the constructor from a pointer reuses one (e.g. made once for several matchers in several threads).
+  The reference is an immutable, shareable object, opaque to programs and held by
+  `std::shared_ptr<const Reference>`: setReference(image) extracts one, reference() hands it out, and
+  setReference(ptr) or the constructor from a pointer reuses it (e.g. extracted once by one matcher for
+  several matchers in several threads).
 
   Errors (siftvs::Exception):
   - NotInitialized: match() before setReference();
   - InvalidArgument: bad options, empty image or unsupported pixel type, principal point outside the
     reference image (intrinsics for another resolution), current image size ≠ reference size, a shared
-    Reference made with other intrinsics or SiftOptions than this matcher's;
+    reference made with other intrinsics or SiftOptions than this matcher's;
   - TooFewCorrespondences: fewer than MatchOptions::minMatches survive full matching (blank or untextured
     image, wrong scene). The message gives the per-stage counts, e.g. "only 0 keypoints in current image",
     and the rejected tracking attempt if there was one.
@@ -138,7 +140,11 @@ struct PixelMatch
   After match() throws TooFewCorrespondences, lastStats() and currentKeypoints() describe the failed
   image (so it can be logged and drawn), lastMatches() is empty, the output vector is untouched and the
   next frame is fully matched (no prediction from before the failure). After setReference() throws, the
-  previous reference is kept. One matcher is not thread-safe; matchers sharing a Reference are independent.
+  previous reference is kept. One matcher is not thread-safe; matchers sharing a reference are independent.
+
+  Copyable (the copy has the same settings, reference, buffers and tracking state) and movable; a moved-from
+  matcher may only be destroyed or assigned to. The private state is allocated by the constructor (and a copy),
+  never by match().
 */
 class SiftMatcher
 {
@@ -158,7 +164,18 @@ public:
   */
   explicit SiftMatcher(std::shared_ptr<const Reference> reference, const MatchOptions &matchOptions = MatchOptions());
 
-  //! Extracts the reference (desired) keypoints from a grayscale image (a new Reference owned by this matcher).
+  //! Releases the matcher (its share of the reference too).
+  ~SiftMatcher();
+  //! A copy with the same settings, reference, buffers and tracking state.
+  SiftMatcher(const SiftMatcher &other);
+  //! Becomes a copy of \p other (see the copy constructor).
+  SiftMatcher &operator=(const SiftMatcher &other);
+  //! Takes over \p other's state; \p other may then only be destroyed or assigned to.
+  SiftMatcher(SiftMatcher &&other);
+  //! Takes over \p other's state; \p other may then only be destroyed or assigned to.
+  SiftMatcher &operator=(SiftMatcher &&other);
+
+  //! Extracts the reference (desired) keypoints from a grayscale image (a new reference owned by this matcher).
   void setReference(const vpImage<unsigned char> &I);
   //! Extracts the reference keypoints from a CV_8UC1, BGR or BGRA image.
   void setReference(const cv::Mat &image);
@@ -169,9 +186,9 @@ public:
   */
   void setReference(std::shared_ptr<const Reference> reference);
   //! True once setReference() has succeeded.
-  bool hasReference() const { return m_reference != nullptr; }
+  bool hasReference() const;
   //! The reference in use (null before setReference()); hand it to other matchers to share the extraction.
-  std::shared_ptr<const Reference> reference() const { return m_reference; }
+  std::shared_ptr<const Reference> reference() const;
 
   //! Matches a grayscale current image; one Correspondence per inlier, current = this image, desired = reference.
   Correspondences match(const vpImage<unsigned char> &I);
@@ -186,85 +203,43 @@ public:
   void resetTracking();
 
   //! Counts, timings and the tracked/fallback decision of the last match() call.
-  const MatchStats &lastStats() const { return m_stats; }
+  const MatchStats &lastStats() const;
   //! Reference keypoints, full-resolution pixels (OpenCV convention: degrees, diameter); empty without a reference.
   const std::vector<cv::KeyPoint> &referenceKeypoints() const;
   //! Keypoints of the last current image, full-resolution pixels.
-  const std::vector<cv::KeyPoint> &currentKeypoints() const { return m_curKeypoints; }
+  const std::vector<cv::KeyPoint> &currentKeypoints() const;
   /*!
     Last returned matches as (index into currentKeypoints(), index into referenceKeypoints()), in output order.
     With refinement, only the refined ones; the current index is still the SIFT detection the match was made
-    with, while the returned current point is the refined one (lastRefinedPatches()).
+    with, while the returned current point is the refined one.
   */
-  const std::vector<std::pair<int, int>> &lastMatches() const { return m_matches; }
+  const std::vector<std::pair<int, int>> &lastMatches() const;
   /*!
     Last returned matches as pixel positions, in output order (builds a new vector): the reference keypoint and
-    the returned current position (the refined one, RefinedPatch::c, when the correspondences were refined).
+    the returned current position (the refined one when the correspondences were refined).
   */
   std::vector<PixelMatch> lastPixelMatches() const;
-  //! One refined patch per lastMatches() entry when the last correspondences were refined; empty otherwise.
-  const std::vector<RefinedPatch> &lastRefinedPatches() const { return m_refinedPatches; }
   /*!
     Last verified model, reference → current pixels (3×3 CV_64F); empty with Geometry::None or after a failure.
     With Geometry::Fundamental it is F, or the homography when no F could be estimated (a view without
-    parallax, e.g. the reference itself: GeometricVerifier::lastModelIsHomography()).
+    parallax, e.g. the reference itself).
   */
-  const cv::Mat &lastModel() const { return m_model; }
+  const cv::Mat &lastModel() const;
 
   //! Camera intrinsics used for normalization.
-  const vpCameraParameters &cameraParameters() const { return m_cam; }
+  const vpCameraParameters &cameraParameters() const;
   //! Extraction settings in use.
-  const SiftOptions &siftOptions() const { return m_extractor.options(); }
+  const SiftOptions &siftOptions() const;
   //! Matching settings in use.
-  const MatchOptions &matchOptions() const { return m_matchOptions; }
+  const MatchOptions &matchOptions() const;
 
 private:
-  //! Shared body of the match() overloads; \p conversionMs is the time already spent converting the input.
-  void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out);
-  //! Guided matching + verification + the acceptance checks; true when the frame counts as tracked.
-  bool tryTracked(const cv::Size &imageSize);
-  //! Full matching + verification; throws TooFewCorrespondences when too few survive.
-  void matchFull();
-  //! The homography predicted for this frame from the verified history.
-  cv::Matx33d predictedModel() const;
-  //! Refines every verified match into m_refinedMatches/m_refinedPatches; true when enough survive to be used.
-  bool refineMatches(const cv::Mat &gray);
-  //! Remembers this frame's verified model and inlier count for the next prediction.
-  void commitTracking(const cv::Size &imageSize);
-  //! Throws TooFewCorrespondences with the per-stage counts when \p count < \p needed.
-  void requireAtLeast(std::size_t count, std::size_t needed, const char *stage) const;
+  //! The stages, buffers and tracking state (defined in the library's sources).
+  struct Impl;
+  //! The tests' access to the state of the internal stages (the library's src/perception/SiftMatcherInternals.h).
+  friend struct SiftMatcherInternals;
 
-  vpCameraParameters m_cam;
-  MatchOptions m_matchOptions;
-  SiftExtractor m_extractor;
-  RatioMatcher m_ratioMatcher;
-  IndexRatioMatcher m_indexMatcher;
-  GuidedMatcher m_guidedMatcher;
-  GeometricVerifier m_verifier;
-  PatchRefiner m_refiner;
-
-  std::shared_ptr<const Reference> m_reference;
-
-  cv::Mat m_grayBuffer; //!< colour-to-gray conversion buffer
-  std::vector<cv::KeyPoint> m_curKeypoints;
-  cv::Mat m_curDescriptors;
-  std::vector<std::pair<int, int>> m_matches;
-  cv::Mat m_model;
-  Correspondences m_corrBuffer;                      //!< output buffer swapped with the caller's vector
-  std::vector<std::pair<int, int>> m_refinedMatches; //!< the refined subset of m_matches (swapped in when used)
-  std::vector<RefinedPatch> m_refinedPatches;        //!< one per refined match
-  std::vector<cv::Point2d> m_refineTargets;          //!< per verified match: its reference keypoint, px
-  std::vector<PatchGuess> m_refineGuesses;           //!< its initial guess in the current image
-  std::vector<RefinedPatch> m_refineResults;         //!< its alignment (refined or not)
-  MatchStats m_stats;
-
-  // tracking state: the verified homographies of the last two frames (if they were consecutive successes)
-  int m_history = 0; //!< how many of m_H1, m_H2 are valid (0, 1 or 2)
-  cv::Matx33d m_H1;  //!< model of the previous frame
-  cv::Matx33d m_H2;  //!< model of the frame before it
-  std::size_t m_lastInliers = 0;
-  double m_lastPredictionErrorPx = 0.0; //!< of the previous frame, 0 when it had no prediction
-  cv::Matx33d m_prediction;             //!< this frame's prediction (valid when m_stats.guidedAttempted)
+  std::unique_ptr<Impl> m_impl; //!< never null, except in a moved-from matcher
 };
 
 } // namespace siftvs::perception

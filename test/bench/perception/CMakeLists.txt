@@ -7,6 +7,6 @@ target_link_libraries(siftvs_bench_sequence PUBLIC siftvs::sim opencv_core openc
 siftvs_set_warnings(siftvs_bench_sequence)
 
 add_executable(bench_perception bench_perception.cpp)
-target_link_libraries(bench_perception PRIVATE siftvs_bench_sequence siftvs::perception opencv_features2d
+target_link_libraries(bench_perception PRIVATE siftvs_bench_sequence siftvs_perception_internal opencv_features2d
   opencv_calib3d benchmark::benchmark)
 siftvs_set_warnings(bench_perception)

@@ -26,6 +26,8 @@
 
 #include <siftvs/perception/SiftMatcher.h>
 
+#include "Reference.h"
+
 #include "RenderedSequence.h"
 
 namespace

@@ -1,6 +1,8 @@
 /*!
   \file DescriptorIndex.h
   \brief A KD-tree over float descriptors (built once per reference) and the ratio-test matcher that searches it.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_DESCRIPTORINDEX_H
 #define SIFTVS_PERCEPTION_DESCRIPTORINDEX_H
@@ -11,7 +13,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include <siftvs/perception/RatioMatcher.h>
+#include "RatioMatcher.h"
 
 namespace siftvs::perception
 {

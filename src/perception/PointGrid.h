@@ -1,6 +1,8 @@
 /*!
   \file PointGrid.h
   \brief Uniform grid of 2-D points for radius queries (guided matching looks up predicted positions in it).
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_POINTGRID_H
 #define SIFTVS_PERCEPTION_POINTGRID_H

@@ -1,6 +1,8 @@
 /*!
   \file SiftExtractor.h
   \brief SIFT keypoints and descriptors of one image, in full-resolution pixels.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_SIFTEXTRACTOR_H
 #define SIFTVS_PERCEPTION_SIFTEXTRACTOR_H

@@ -1,6 +1,8 @@
 /*!
   \file PatchRefiner.h
   \brief Photometric alignment of a reference keypoint's patch into the current image (local affine, gain, bias).
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_PATCHREFINER_H
 #define SIFTVS_PERCEPTION_PATCHREFINER_H
@@ -19,28 +21,6 @@
 
 namespace siftvs::perception
 {
-
-//! \brief Outcome of PatchRefiner::refine(): Refined, or why the patch was rejected.
-enum class RefineStatus
-{
-  Refined,             //!< converged and passed every check
-  BadGuess,            //!< the initial guess is not finite or its A has det <= 0
-  OutsideImage,        //!< a sample (or an interpolation tap of one) falls outside the reference or current image
-  FlatPatch,           //!< too little gradient (RefineOptions::minGradient) or singular normal equations
-  NoConvergence,       //!< no convergence within RefineOptions::maxIterations
-  ShiftTooLarge,       //!< the centre moved more than RefineOptions::maxShiftPx from the guess
-  ScaleChangeTooLarge, //!< sqrt(det A) changed by more than RefineOptions::maxScaleChange (or det A <= 0)
-  NonPositiveGain,     //!< gain <= 0 (contrast inverted: not the same surface)
-  LowCorrelation,      //!< ZNCC of the aligned patch below RefineOptions::minCorrelation (occlusion, wrong match)
-  Uncertain            //!< predicted position std above RefineOptions::maxPositionSigmaPx (noise on weak texture)
-};
-
-//! Number of RefineStatus values (size of per-status histograms, indexed by static_cast<std::size_t>(status)).
-constexpr std::size_t kRefineStatusCount = 10;
-
-//! Name of a status ("refined", "bad-guess", "outside-image", "flat-patch", "no-convergence", "shift-too-large",
-//! "scale-change-too-large", "non-positive-gain", "low-correlation", "uncertain"), for logs.
-std::string toString(RefineStatus status);
 
 /*!
   \brief Where a reference keypoint is thought to be in the current image, and the local map around it.

@@ -1,6 +1,8 @@
 /*!
   \file KeyPointRescaling.h
   \brief Maps keypoints detected on a resized image back to the full-resolution pixel frame.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_KEYPOINTRESCALING_H
 #define SIFTVS_PERCEPTION_KEYPOINTRESCALING_H

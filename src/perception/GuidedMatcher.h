@@ -1,6 +1,8 @@
 /*!
   \file GuidedMatcher.h
   \brief Descriptor matching restricted to a window around each reference keypoint's predicted position.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_GUIDEDMATCHER_H
 #define SIFTVS_PERCEPTION_GUIDEDMATCHER_H
@@ -11,9 +13,9 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-#include <siftvs/perception/PointGrid.h>
-#include <siftvs/perception/RatioMatcher.h>
-#include <siftvs/perception/Reference.h>
+#include "PointGrid.h"
+#include "RatioMatcher.h"
+#include "Reference.h"
 
 namespace siftvs::perception
 {

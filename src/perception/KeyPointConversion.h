@@ -1,6 +1,8 @@
 /*!
   \file KeyPointConversion.h
   \brief From OpenCV keypoints (pixels, degrees) to siftvs::SiftPoint (normalized, radians).
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_KEYPOINTCONVERSION_H
 #define SIFTVS_PERCEPTION_KEYPOINTCONVERSION_H

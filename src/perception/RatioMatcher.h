@@ -1,6 +1,8 @@
 /*!
   \file RatioMatcher.h
   \brief Nearest-neighbour descriptor matching with Lowe's ratio test and an optional mutual check.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_RATIOMATCHER_H
 #define SIFTVS_PERCEPTION_RATIOMATCHER_H

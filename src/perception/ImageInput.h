@@ -1,6 +1,8 @@
 /*!
   \file ImageInput.h
   \brief Brings ViSP and OpenCV images to the 8-bit grayscale cv::Mat that SIFT works on.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_IMAGEINPUT_H
 #define SIFTVS_PERCEPTION_IMAGEINPUT_H

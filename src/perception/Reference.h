@@ -1,6 +1,8 @@
 /*!
   \file Reference.h
   \brief The reference (desired) view's SIFT features and search structures, extracted once and shareable.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_REFERENCE_H
 #define SIFTVS_PERCEPTION_REFERENCE_H
@@ -15,8 +17,9 @@
 #include <visp3/core/vpImage.h>
 
 #include <siftvs/SiftPoint.h>
-#include <siftvs/perception/DescriptorIndex.h>
 #include <siftvs/perception/Options.h>
+
+#include "DescriptorIndex.h"
 
 namespace siftvs::perception
 {

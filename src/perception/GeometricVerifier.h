@@ -1,6 +1,8 @@
 /*!
   \file GeometricVerifier.h
   \brief RANSAC outlier rejection of keypoint matches with a homography or a fundamental matrix.
+
+  Internal to siftvs::perception (src/perception/, not installed; tests reach it through siftvs_perception_internal).
 */
 #ifndef SIFTVS_PERCEPTION_GEOMETRICVERIFIER_H
 #define SIFTVS_PERCEPTION_GEOMETRICVERIFIER_H
