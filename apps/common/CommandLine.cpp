@@ -1,7 +1,5 @@
 #include "CommandLine.h"
 
-#include <map>
-
 #include <siftvs/sim/PoseDisplacement.h>
 
 namespace siftvs::apps
@@ -22,18 +20,18 @@ void addSceneOptions(CLI::App &app, experiments::SimulatedServoSpec &spec, Defer
 
 
 // the servoed axes and the gains
-void addControllerOptions(CLI::App &app, control::ControllerConfig &config, DeferredOptions &deferred)
+void addControllerOptions(CLI::App &app, control::ControllerConfig &config)
 {
   app.add_flag("--robust", config.robust,
                "SIFT-moment schemes: drop correspondences that disagree with the set's consensus (trimmed means)");
-  app.add_option("--depth", deferred.depth,
+  app.add_option("--depth", config.depth,
                  "depth in the SIFT-moment interaction matrices: desired (Z*), scale (a constant from the SIFT scale "
                  "ratios) or plane (a plane fitted to them)")
-      ->check(CLI::IsMember({"desired", "scale", "plane"}));
-  app.add_option("--depth-feature", deferred.depthFeature,
+      ->transform(choices<DepthMode>());
+  app.add_option("--depth-feature", config.depthFeature,
                  "SIFT-moment schemes' depth feature: spread (the default: log rms distance of the keypoints to their "
                  "centroid), scale (the paper's mean SIFT scale) or log-scale (mean log scale)")
-      ->check(CLI::IsMember({"scale", "log-scale", "spread"}));
+      ->transform(choices<ScaleMode>());
   app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));
   app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
       ->check(CLI::PositiveNumber);
@@ -66,20 +64,13 @@ void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec)
       ->check(CLI::Range(0.05, 1.0));
   app.add_option("--min-matches", spec.match.minMatches, "fewest verified matches to go on")
       ->check(CLI::Range(5, 100000));
-  const auto on = [](auto map) { return CLI::CheckedTransformer(map, CLI::ignore_case); };
   app.add_option("--geometry", spec.match.geometry, "outlier model: homography (planar target) | fundamental | none")
-      ->transform(on(std::map<std::string, perception::Geometry>{{"homography", perception::Geometry::Homography},
-                                                                 {"fundamental", perception::Geometry::Fundamental},
-                                                                 {"none", perception::Geometry::None}}));
-  app.add_option("--full-matcher", spec.match.fullMatcher, "search when a frame is not tracked: kdtree | exhaustive")
-      ->transform(on(std::map<std::string, perception::FullMatcher>{
-          {"kdtree", perception::FullMatcher::KdTree}, {"exhaustive", perception::FullMatcher::Exhaustive}}));
-  app.add_option("--estimator", spec.match.estimator, "robust estimator: usac-fast | usac | usac-accurate | ransac")
-      ->transform(
-          on(std::map<std::string, perception::Estimator>{{"usac-fast", perception::Estimator::UsacFast},
-                                                          {"usac", perception::Estimator::UsacDefault},
-                                                          {"usac-accurate", perception::Estimator::UsacAccurate},
-                                                          {"ransac", perception::Estimator::Ransac}}));
+      ->transform(choices<perception::Geometry>());
+  app.add_option("--full-matcher", spec.match.fullMatcher, "search when a frame is not tracked: kd-tree | exhaustive")
+      ->transform(choices<perception::FullMatcher>());
+  app.add_option("--estimator", spec.match.estimator,
+                 "robust estimator: usac-fast | usac-default | usac-accurate | ransac")
+      ->transform(choices<perception::Estimator>());
   app.add_flag("!--no-tracking", spec.match.tracking.enabled, "match every frame in full (no guided matching)");
   app.add_flag("!--no-refine", spec.match.refine.enabled,
                "keep SIFT's own positions (by default every verified correspondence is refined by aligning the "
@@ -110,25 +101,21 @@ void addPerturbationOptions(CLI::App &app, experiments::Perturbations &p, Deferr
                  "the Katana's belief of its camera mount off by \"dx dy dz rx ry rz\" (mm, deg, camera frame)");
   app.add_option("--wrong-matches", p.wrongMatches, "fraction of verified correspondences made wrong")
       ->check(CLI::Range(0.0, 0.95));
-  app.add_option("--perturbation", deferred.texturePerturbation,
+  app.add_option("--perturbation", p.texture,
                  "the target's texture for the current frames, drawn anew per start from the clean one: vitvs "
                  "(ViT-VS: random erasing, brightness, contrast, static noise) or one part alone: erase | "
                  "brightness-contrast | static-noise")
-      ->check(CLI::IsMember({"none", "vitvs", "erase", "brightness-contrast", "static-noise"}));
+      ->transform(choices<experiments::TexturePerturbation>());
   app.add_option("--perturbation-seed", p.seed, "seed of the image noise, the wrong matches and the texture");
 }
 
 
 // displacements are parsed by siftvs, which names the problem; mm and deg to m and rad
-void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoSpec &spec, control::LoopOptions &loop,
-                   control::ControllerConfig &controller)
+void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoSpec &spec, control::LoopOptions &loop)
 {
-  controller.depth = control::parseDepthMode(deferred.depth);
-  controller.depthFeature = control::parseScaleMode(deferred.depthFeature);
   spec.perturbations.intrinsicsError = 1e-2 * deferred.intrinsicsErrorPct;
   spec.perturbations.depthError = 1e-2 * deferred.depthErrorPct;
   spec.perturbations.handEye = sim::parseDisplacement(deferred.handEye);
-  spec.perturbations.texture = experiments::parseTexturePerturbation(deferred.texturePerturbation);
   spec.reference = sim::parseDisplacement(deferred.reference);
   loop.settle.translation = 1e-3 * deferred.settleMm;
   loop.settle.rotation = deferred.settleDeg * M_PI / 180.0;

@@ -25,6 +25,21 @@ enum class ObserverKind
   Ideal     //!< exact keypoints of a synthetic scene on the target plane (the features alone)
 };
 
+} // namespace siftvs::benchmark
+
+//! The names of ObserverKind, as `--observer` takes them and protocol.json writes them.
+template <>
+struct siftvs::EnumNames<siftvs::benchmark::ObserverKind>
+{
+  using E = siftvs::benchmark::ObserverKind;      //!< the enum named
+  static constexpr const char *what = "observer"; //!< for error messages
+  static constexpr std::array<EnumName<E>, 2> table = {
+      {{E::Rendered, "rendered"}, {E::Ideal, "ideal"}}}; //!< one name each
+};
+
+namespace siftvs::benchmark
+{
+
 //! Everything a benchmark run needs.
 struct BenchmarkConfig
 {

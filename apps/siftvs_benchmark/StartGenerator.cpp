@@ -39,39 +39,11 @@ std::mt19937_64 streamOf(std::uint64_t seed, std::size_t index, unsigned int att
 }
 
 
-// one name table for the enum
-struct NamedSampler
-{
-  Sampler sampler;
-  const char *name;
-};
-constexpr std::array<NamedSampler, 2> kSamplers = {{{Sampler::Uniform, "uniform"}, {Sampler::LookAt, "look-at"}}};
-
 } // namespace
 
 
-// the row of the table
-const char *toString(Sampler sampler)
-{
-  for (const NamedSampler &row : kSamplers) {
-    if (row.sampler == sampler) {
-      return row.name;
-    }
-  }
-  return "unknown";
-}
-
-
-// the table read the other way
-Sampler parseSampler(const std::string &name)
-{
-  for (const NamedSampler &row : kSamplers) {
-    if (name == row.name) {
-      return row.sampler;
-    }
-  }
-  throw Exception(Exception::Code::InvalidArgument, "unknown sampler '" + name + "' (accepted: uniform, look-at)");
-}
+// from the name table
+std::string toString(Sampler sampler) { return nameOf(sampler); }
 
 
 // the ranges must be usable

@@ -9,6 +9,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <siftvs/EnumNames.h>
 #include <siftvs/sim/PoseDisplacement.h>
 
 namespace siftvs::benchmark
@@ -53,10 +54,23 @@ enum class Sampler
   LookAt   //!< the look-at protocol of ViT-VS (LookAtRanges)
 };
 
-//! Name of a sampler ("uniform", "look-at").
-const char *toString(Sampler sampler);
-//! The sampler of a name. \throw siftvs::Exception InvalidArgument naming the accepted ones.
-Sampler parseSampler(const std::string &name);
+} // namespace siftvs::benchmark
+
+//! The names of Sampler, as `--sampler` takes them and protocol.json writes them.
+template <>
+struct siftvs::EnumNames<siftvs::benchmark::Sampler>
+{
+  using E = siftvs::benchmark::Sampler;          //!< the enum named
+  static constexpr const char *what = "sampler"; //!< for error messages
+  static constexpr std::array<EnumName<E>, 2> table = {
+      {{E::Uniform, "uniform"}, {E::LookAt, "look-at"}}}; //!< one name each
+};
+
+namespace siftvs::benchmark
+{
+
+//! Name of a sampler (EnumNames<Sampler>).
+std::string toString(Sampler sampler);
 
 //! Where the look-at protocol draws (the defaults are ViT-VS's).
 struct LookAtRanges

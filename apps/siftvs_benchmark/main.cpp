@@ -31,9 +31,7 @@ extern "C" void onInterrupt(int) { g_interrupt = true; }
 struct BenchmarkFlags
 {
   std::string methods = "decoupled:full,decoupled:one-to-one,coupled:full,points,moments";
-  std::string observer = "rendered";
   std::string shard = "1/1";
-  std::string sampler = "uniform";
   std::vector<double> boxM;
   bool noFigures = false;
   CLI::Option *rollDeg = nullptr; // given: the look-at sampler's roll too
@@ -44,10 +42,10 @@ struct BenchmarkFlags
 void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
 {
   app.add_option("--starts", c.starts, "number of random starts")->check(CLI::PositiveNumber);
-  app.add_option("--sampler", flags.sampler,
+  app.add_option("--sampler", c.sampler,
                  "uniform (each displacement component within its range) | look-at (ViT-VS: a camera centre in a "
                  "box, its axis through a point on circles about the target's centre, then a roll)")
-      ->check(CLI::IsMember({"uniform", "look-at"}));
+      ->transform(siftvs::apps::choices<siftvs::benchmark::Sampler>());
   app.add_option("--box-m", flags.boxM,
                  "look-at: the box of camera centres, X Y Z (m, desired camera axes; default "
                  "1.2 1.2 0.3)")
@@ -77,8 +75,8 @@ void addBenchmarkOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flag
   app.add_option("--methods", flags.methods,
                  "comma-separated: decoupled:full, decoupled:one-to-one, coupled:full, coupled:one-to-one, points, "
                  "moments");
-  app.add_option("--observer", flags.observer, "rendered (SIFT on MuJoCo images) | ideal (exact keypoints)")
-      ->check(CLI::IsMember({"rendered", "ideal"}));
+  app.add_option("--observer", c.observer, "rendered (SIFT on MuJoCo images) | ideal (exact keypoints)")
+      ->transform(siftvs::apps::choices<siftvs::benchmark::ObserverKind>());
   app.add_option("--ideal-keypoints", c.idealKeypoints, "keypoints of the ideal observer's scene")
       ->check(CLI::Range(8, 100000));
   app.add_option("--jobs", c.jobs, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
@@ -137,7 +135,7 @@ int main(int argc, char **argv)
   siftvs::apps::DeferredOptions deferred;
   BenchmarkFlags flags;
   siftvs::apps::addSceneOptions(app, config.servo, deferred);
-  siftvs::apps::addControllerOptions(app, config.controller, deferred);
+  siftvs::apps::addControllerOptions(app, config.controller);
   siftvs::apps::addLoopOptions(app, config.loop, deferred);
   siftvs::apps::addPerceptionOptions(app, config.servo);
   siftvs::apps::addPerturbationOptions(app, config.servo.perturbations, deferred);
@@ -160,12 +158,9 @@ int main(int argc, char **argv)
       return runMerge(mergeDirs, mergeOut, mergePython, mergeNoFigures);
     }
     app.parse(argc, argv);
-    siftvs::apps::applyDeferred(deferred, config.servo, config.loop, config.controller);
+    siftvs::apps::applyDeferred(deferred, config.servo, config.loop);
     config.methods = siftvs::control::Method::parseList(flags.methods);
-    config.observer =
-        flags.observer == "ideal" ? siftvs::benchmark::ObserverKind::Ideal : siftvs::benchmark::ObserverKind::Rendered;
     parseShard(flags.shard, config);
-    config.sampler = siftvs::benchmark::parseSampler(flags.sampler);
     if (flags.boxM.size() == 3) {
       config.lookAt.boxXM = flags.boxM[0];
       config.lookAt.boxYM = flags.boxM[1];

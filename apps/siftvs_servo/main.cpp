@@ -40,7 +40,7 @@ void addRunOptions(CLI::App &app, RunConfig &config, std::string &method, std::s
 void addLegacyMethodOptions(CLI::App &app, std::string &scheme, std::string &controller)
 {
   app.add_option("--scheme", scheme, "decoupled | coupled | points | moments (or use --method)")
-      ->check(CLI::IsMember({"decoupled", "coupled", "points", "moments"}));
+      ->check(CLI::IsMember(siftvs::namesOf<siftvs::control::FeatureScheme>()));
   app.add_option("--controller", controller, "full (whole L) | one-to-one (diagonal of L)")
       ->check(CLI::IsMember({"full", "one-to-one"}));
 }
@@ -100,7 +100,7 @@ int main(int argc, char **argv)
   std::string method, scheme, controller, initial;
   bool noPlots = false;
   siftvs::apps::addSceneOptions(app, config.servo, deferred);
-  siftvs::apps::addControllerOptions(app, config.controller, deferred);
+  siftvs::apps::addControllerOptions(app, config.controller);
   siftvs::apps::addLoopOptions(app, config.loop, deferred);
   siftvs::apps::addPerceptionOptions(app, config.servo);
   siftvs::apps::addPerturbationOptions(app, config.servo.perturbations, deferred);
@@ -108,7 +108,7 @@ int main(int argc, char **argv)
   addLegacyMethodOptions(app, scheme, controller);
   try {
     app.parse(argc, argv);
-    siftvs::apps::applyDeferred(deferred, config.servo, config.loop, config.controller);
+    siftvs::apps::applyDeferred(deferred, config.servo, config.loop);
     config.initial = siftvs::sim::parseDisplacement(initial);
     config.controller.method = methodOf(method, scheme, controller);
   }

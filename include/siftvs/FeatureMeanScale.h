@@ -6,6 +6,7 @@
 #ifndef SIFTVS_FEATUREMEANSCALE_H
 #define SIFTVS_FEATUREMEANSCALE_H
 
+#include <siftvs/EnumNames.h>
 #include <siftvs/SiftFeature.h>
 
 namespace siftvs
@@ -23,6 +24,16 @@ enum class ScaleMode
     scales, whose estimates stick near the reference view (docs/features.md, "Depth from positions").
   */
   Spread
+};
+
+//! The names of ScaleMode, as `--depth-feature` takes them and the logs write them.
+template <>
+struct EnumNames<ScaleMode>
+{
+  static constexpr const char *what = "depth feature"; //!< for error messages
+  static constexpr std::array<EnumName<ScaleMode>, 3> table = {{{ScaleMode::Mean, "scale"},
+                                                                {ScaleMode::LogMean, "log-scale"},
+                                                                {ScaleMode::Spread, "spread"}}}; //!< one name each
 };
 
 /*!

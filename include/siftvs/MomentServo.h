@@ -80,6 +80,17 @@ enum class DepthMode
   UserPlane        //!< the plane given to setDepthPlane() (e.g. a simulator's ground truth: an oracle)
 };
 
+//! The names of DepthMode, as `--depth` takes them and the logs write them ("user" has no flag: a plane is code).
+template <>
+struct EnumNames<DepthMode>
+{
+  static constexpr const char *what = "depth model"; //!< for error messages
+  static constexpr std::array<EnumName<DepthMode>, 4> table = {{{DepthMode::ConstantDesired, "desired"},
+                                                                {DepthMode::ScaleRatio, "scale"},
+                                                                {DepthMode::ScalePlane, "plane"},
+                                                                {DepthMode::UserPlane, "user"}}}; //!< one name each
+};
+
 /*!
   \brief Computes the camera twist that servoes the current view onto the reference view.
 

@@ -54,19 +54,18 @@ std::unique_ptr<TwistController> makeMomentController(const ControllerConfig &co
 Method Method::parse(const std::string &name)
 {
   const std::size_t colon = name.find(':');
-  const std::string scheme = name.substr(0, colon);
   const std::string controller = colon == std::string::npos ? "" : name.substr(colon + 1);
-  Method method;
-  if (scheme == "decoupled" || scheme == "coupled") {
-    method.scheme = scheme == "decoupled" ? FeatureScheme::Decoupled : FeatureScheme::Coupled;
-    if ((colon == std::string::npos && controller.empty()) || controller == "full" || controller == "one-to-one") {
+  for (const EnumName<FeatureScheme> &entry : EnumNames<FeatureScheme>::table) {
+    if (name.compare(0, colon, entry.name) != 0) {
+      continue;
+    }
+    Method method;
+    method.scheme = entry.value;
+    const bool momentScheme = entry.value == FeatureScheme::Decoupled || entry.value == FeatureScheme::Coupled;
+    if (colon == std::string::npos || (momentScheme && (controller == "full" || controller == "one-to-one"))) {
       method.oneToOne = controller == "one-to-one";
       return method;
     }
-  }
-  else if ((scheme == "points" || scheme == "moments") && colon == std::string::npos) {
-    method.scheme = scheme == "points" ? FeatureScheme::Points : FeatureScheme::Moments;
-    return method;
   }
   throw Exception(Exception::Code::InvalidArgument,
                   "unknown method '" + name +
@@ -101,82 +100,8 @@ std::vector<Method> Method::all()
 // the canonical name
 std::string Method::name() const
 {
-  switch (scheme) {
-  case FeatureScheme::Decoupled:
-    return oneToOne ? "decoupled:one-to-one" : "decoupled:full";
-  case FeatureScheme::Coupled:
-    return oneToOne ? "coupled:one-to-one" : "coupled:full";
-  case FeatureScheme::Points:
-    return "points";
-  case FeatureScheme::Moments:
-    break;
-  }
-  return "moments";
-}
-
-
-// command-line depth names
-DepthMode parseDepthMode(const std::string &name)
-{
-  if (name == "desired") {
-    return DepthMode::ConstantDesired;
-  }
-  if (name == "scale") {
-    return DepthMode::ScaleRatio;
-  }
-  if (name == "plane") {
-    return DepthMode::ScalePlane;
-  }
-  throw Exception(Exception::Code::InvalidArgument, "unknown depth model '" + name + "' (desired, scale or plane)");
-}
-
-
-// and back
-std::string depthModeName(DepthMode mode)
-{
-  switch (mode) {
-  case DepthMode::ConstantDesired:
-    return "desired";
-  case DepthMode::ScaleRatio:
-    return "scale";
-  case DepthMode::ScalePlane:
-    return "plane";
-  case DepthMode::UserPlane:
-    break;
-  }
-  return "user";
-}
-
-
-// "scale", "log-scale", "spread"
-ScaleMode parseScaleMode(const std::string &name)
-{
-  if (name == "scale") {
-    return ScaleMode::Mean;
-  }
-  if (name == "log-scale") {
-    return ScaleMode::LogMean;
-  }
-  if (name == "spread") {
-    return ScaleMode::Spread;
-  }
-  throw Exception(Exception::Code::InvalidArgument,
-                  "unknown depth feature '" + name + "' (scale, log-scale or spread)");
-}
-
-
-// and back
-std::string scaleModeName(ScaleMode mode)
-{
-  switch (mode) {
-  case ScaleMode::Mean:
-    break;
-  case ScaleMode::LogMean:
-    return "log-scale";
-  case ScaleMode::Spread:
-    return "spread";
-  }
-  return "scale";
+  const bool momentScheme = scheme == FeatureScheme::Decoupled || scheme == FeatureScheme::Coupled;
+  return nameOf(scheme) + (momentScheme ? (oneToOne ? ":one-to-one" : ":full") : "");
 }
 
 

@@ -3,22 +3,7 @@
 namespace siftvs::control
 {
 
-// log name of a robot stop
-const char *toString(RobotStop stop)
-{
-  switch (stop) {
-  case RobotStop::None:
-    return "none";
-  case RobotStop::JointLimit:
-    return "joint limit";
-  case RobotStop::Unreachable:
-    return "unreachable";
-  case RobotStop::WorkspaceLimit:
-    return "workspace limit";
-  case RobotStop::Fault:
-    break;
-  }
-  return "fault";
-}
+// from the name table
+std::string toString(RobotStop stop) { return nameOf(stop); }
 
 } // namespace siftvs::control

@@ -13,18 +13,6 @@ namespace siftvs::experiments
 namespace
 {
 
-// one name table for the enum: toString and parse read the same rows
-struct NamedKind
-{
-  TexturePerturbation kind;
-  const char *name;
-};
-constexpr std::array<NamedKind, 5> kNames = {{{TexturePerturbation::None, "none"},
-                                              {TexturePerturbation::Vitvs, "vitvs"},
-                                              {TexturePerturbation::Erase, "erase"},
-                                              {TexturePerturbation::BrightnessContrast, "brightness-contrast"},
-                                              {TexturePerturbation::StaticNoise, "static-noise"}}};
-
 // the streams of the parts: each part its own, so a part alone draws what it draws within Vitvs
 enum Stream : std::uint64_t
 {
@@ -112,31 +100,8 @@ void clampToFullScale(cv::Mat &work)
 } // namespace
 
 
-// the row of the table
-const char *toString(TexturePerturbation kind)
-{
-  for (const NamedKind &row : kNames) {
-    if (row.kind == kind) {
-      return row.name;
-    }
-  }
-  return "unknown";
-}
-
-
-// the table read the other way
-TexturePerturbation parseTexturePerturbation(const std::string &name)
-{
-  std::string accepted;
-  for (const NamedKind &row : kNames) {
-    if (name == row.name) {
-      return row.kind;
-    }
-    accepted += (accepted.empty() ? "" : ", ") + std::string(row.name);
-  }
-  throw Exception(Exception::Code::InvalidArgument,
-                  "unknown texture perturbation '" + name + "' (accepted: " + accepted + ")");
-}
+// from the name table
+std::string toString(TexturePerturbation kind) { return nameOf(kind); }
 
 
 // erase, brightness, contrast, noise: each part from its own stream of the seed

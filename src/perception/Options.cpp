@@ -161,46 +161,13 @@ void validate(const MatchOptions &o)
 }
 
 // log name of a geometry model
-std::string toString(Geometry geometry)
-{
-  switch (geometry) {
-  case Geometry::None:
-    return "none";
-  case Geometry::Homography:
-    return "homography";
-  case Geometry::Fundamental:
-    return "fundamental";
-  }
-  return "unknown";
-}
+std::string toString(Geometry geometry) { return nameOf(geometry); }
 
 // log name of a full matcher
-std::string toString(FullMatcher matcher)
-{
-  switch (matcher) {
-  case FullMatcher::Exhaustive:
-    return "exhaustive";
-  case FullMatcher::KdTree:
-    return "kd-tree";
-  }
-  return "unknown";
-}
+std::string toString(FullMatcher matcher) { return nameOf(matcher); }
 
 // log name of an estimator
-std::string toString(Estimator estimator)
-{
-  switch (estimator) {
-  case Estimator::Ransac:
-    return "ransac";
-  case Estimator::UsacDefault:
-    return "usac-default";
-  case Estimator::UsacFast:
-    return "usac-fast";
-  case Estimator::UsacAccurate:
-    return "usac-accurate";
-  }
-  return "unknown";
-}
+std::string toString(Estimator estimator) { return nameOf(estimator); }
 
 // sample size of the estimators OpenCV runs for each model
 int minimumModelMatches(Geometry geometry)

@@ -266,32 +266,7 @@ double wrapPi(double a)
 } // namespace
 
 // names for logs
-std::string toString(RefineStatus status)
-{
-  switch (status) {
-  case RefineStatus::Refined:
-    return "refined";
-  case RefineStatus::BadGuess:
-    return "bad-guess";
-  case RefineStatus::OutsideImage:
-    return "outside-image";
-  case RefineStatus::FlatPatch:
-    return "flat-patch";
-  case RefineStatus::NoConvergence:
-    return "no-convergence";
-  case RefineStatus::ShiftTooLarge:
-    return "shift-too-large";
-  case RefineStatus::ScaleChangeTooLarge:
-    return "scale-change-too-large";
-  case RefineStatus::NonPositiveGain:
-    return "non-positive-gain";
-  case RefineStatus::LowCorrelation:
-    return "low-correlation";
-  case RefineStatus::Uncertain:
-    return "uncertain";
-  }
-  return "unknown";
-}
+std::string toString(RefineStatus status) { return nameOf(status); }
 
 // c0 = H(x_r); A0 = ∂H/∂x at x_r (quotient rule on the projective division)
 PatchGuess guessFromHomography(const cv::Matx33d &H, const cv::Point2d &xr)

@@ -76,24 +76,7 @@ const std::vector<cv::KeyPoint> kNoKeypoints; // referenceKeypoints() before any
 } // namespace
 
 // names for logs
-std::string toString(FallbackReason reason)
-{
-  switch (reason) {
-  case FallbackReason::None:
-    return "none";
-  case FallbackReason::Disabled:
-    return "disabled";
-  case FallbackReason::NoPrediction:
-    return "no-prediction";
-  case FallbackReason::TooFewTracked:
-    return "too-few-tracked";
-  case FallbackReason::InlierDrop:
-    return "inlier-drop";
-  case FallbackReason::LowInlierRatio:
-    return "low-inlier-ratio";
-  }
-  return "unknown";
-}
+std::string toString(FallbackReason reason) { return nameOf(reason); }
 
 /*!
   What a SiftMatcher holds: its settings, the stages it runs, their per-frame buffers and the tracking state.

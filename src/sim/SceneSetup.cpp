@@ -44,7 +44,7 @@ int targetTextureId(const Model &model)
 
 
 // log name of a robot kind
-const char *toString(RobotKind kind) { return kind == RobotKind::Katana ? "katana" : "free camera"; }
+std::string toString(RobotKind kind) { return nameOf(kind); }
 
 
 // shipped scene names, else a path

@@ -183,9 +183,9 @@ TEST(LookAtSampler, ReproducibleAndChecked)
   bad = LookAtRanges{};
   bad.boxZM = -0.1;
   EXPECT_THROW(LookAtSampler(bad, 1), Exception);
-  EXPECT_EQ(parseSampler(toString(Sampler::LookAt)), Sampler::LookAt);
-  EXPECT_EQ(parseSampler(toString(Sampler::Uniform)), Sampler::Uniform);
-  EXPECT_THROW(parseSampler("hemisphere"), Exception);
+  EXPECT_EQ(parseName<Sampler>(toString(Sampler::LookAt)), Sampler::LookAt);
+  EXPECT_EQ(parseName<Sampler>(toString(Sampler::Uniform)), Sampler::Uniform);
+  EXPECT_THROW(parseName<Sampler>("hemisphere"), Exception);
 }
 
 } // namespace

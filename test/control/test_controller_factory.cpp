@@ -127,11 +127,11 @@ TEST(ControllerFactory, RejectsUnsupportedCombinations)
 TEST(ControllerFactory, DepthFeatureNamesRoundTrip)
 {
   for (ScaleMode mode : {ScaleMode::Mean, ScaleMode::LogMean, ScaleMode::Spread}) {
-    EXPECT_EQ(parseScaleMode(scaleModeName(mode)), mode);
+    EXPECT_EQ(parseName<ScaleMode>(nameOf(mode)), mode);
   }
-  EXPECT_EQ(scaleModeName(ScaleMode::Mean), "scale");
+  EXPECT_EQ(nameOf(ScaleMode::Mean), "scale");
   EXPECT_EQ(ControllerConfig().depthFeature, ScaleMode::Spread) << "the default since the look-at study";
-  EXPECT_EQ(codeOf([] { parseScaleMode("area"); }), Exception::Code::InvalidArgument);
+  EXPECT_EQ(codeOf([] { parseName<ScaleMode>("area"); }), Exception::Code::InvalidArgument);
 }
 
 } // namespace

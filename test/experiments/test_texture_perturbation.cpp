@@ -145,10 +145,10 @@ TEST(TexturePerturbation, NamesAndBadInput)
 {
   for (TexturePerturbation k : {TexturePerturbation::None, TexturePerturbation::Vitvs, TexturePerturbation::Erase,
                                 TexturePerturbation::BrightnessContrast, TexturePerturbation::StaticNoise}) {
-    EXPECT_EQ(siftvs::experiments::parseTexturePerturbation(siftvs::experiments::toString(k)), k);
+    EXPECT_EQ(siftvs::parseName<TexturePerturbation>(siftvs::experiments::toString(k)), k);
   }
   try {
-    siftvs::experiments::parseTexturePerturbation("fog");
+    siftvs::parseName<TexturePerturbation>("fog");
     FAIL() << "an unknown name must be refused";
   }
   catch (const siftvs::Exception &e) {

@@ -13,6 +13,7 @@ set(SIFTVS_FEATURE_TESTS
   test_twist_limits
   test_allocations
   test_exception
+  test_enum_names
   test_scale_depth
   test_outlier_rejection
   test_correspondence_checks

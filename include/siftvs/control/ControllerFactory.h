@@ -34,6 +34,22 @@ enum class FeatureScheme
   Moments    //!< ViSP vpFeatureMomentCommon on the matched points as a discrete moment object
 };
 
+} // namespace siftvs::control
+
+//! The names of FeatureScheme: the part of a method name before ':' (Method::name()).
+template <>
+struct siftvs::EnumNames<siftvs::control::FeatureScheme>
+{
+  using E = siftvs::control::FeatureScheme;             //!< the enum named
+  static constexpr const char *what = "feature scheme"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 4> table = {
+      {{E::Decoupled, "decoupled"}, {E::Coupled, "coupled"}, {E::Points, "points"}, {E::Moments, "moments"}}};
+};
+
+namespace siftvs::control
+{
+
 /*!
   \brief A method as named on command lines: "decoupled:full", "decoupled:one-to-one",
   "coupled:full", "coupled:one-to-one", "points", "moments" ("decoupled" and "coupled" alone mean
@@ -76,16 +92,6 @@ struct ControllerConfig
   */
   ScaleMode depthFeature = ScaleMode::Spread;
 };
-
-//! Parses "scale", "log-scale" or "spread" (ScaleMode Mean, LogMean, Spread). \throw siftvs::Exception InvalidArgument.
-ScaleMode parseScaleMode(const std::string &name);
-//! The name of a depth feature ("scale", "log-scale", "spread").
-std::string scaleModeName(ScaleMode mode);
-
-//! Parses "desired", "scale" or "plane" (DepthMode ConstantDesired, ScaleRatio, ScalePlane). \throw siftvs::Exception InvalidArgument.
-DepthMode parseDepthMode(const std::string &name);
-//! The name of a depth mode ("desired", "scale", "plane", "user").
-std::string depthModeName(DepthMode mode);
 
 /*!
   \brief The controller for a configuration.

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include <siftvs/EnumNames.h>
+
 namespace siftvs::control
 {
 
@@ -25,9 +27,29 @@ enum class StopReason
   Interrupted      //!< LoopOptions::interrupt was raised (Ctrl-C)
 };
 
-//! The name used in logs and tables: "settled", "iteration limit", "too few matches",
-//! "perception error", "controller error", "robot limit", "interrupted".
-const char *toString(StopReason reason);
+} // namespace siftvs::control
+
+//! The names of StopReason in logs and tables.
+template <>
+struct siftvs::EnumNames<siftvs::control::StopReason>
+{
+  using E = siftvs::control::StopReason;             //!< the enum named
+  static constexpr const char *what = "stop reason"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 7> table = {{{E::Settled, "settled"},
+                                                        {E::IterationLimit, "iteration limit"},
+                                                        {E::TooFewMatches, "too few matches"},
+                                                        {E::PerceptionError, "perception error"},
+                                                        {E::ControllerError, "controller error"},
+                                                        {E::RobotLimit, "robot limit"},
+                                                        {E::Interrupted, "interrupted"}}};
+};
+
+namespace siftvs::control
+{
+
+//! The name used in logs and tables (EnumNames<StopReason>: "settled", "iteration limit", ...).
+std::string toString(StopReason reason);
 
 //! How a run ended.
 struct LoopOutcome

@@ -11,6 +11,8 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <siftvs/EnumNames.h>
+
 namespace siftvs::control
 {
 
@@ -24,8 +26,27 @@ enum class RobotStop
   Fault           //!< any other failure of the robot or its simulation
 };
 
-//! Name of a stop, for logs ("joint limit", ...).
-const char *toString(RobotStop stop);
+} // namespace siftvs::control
+
+//! The names of RobotStop in logs.
+template <>
+struct siftvs::EnumNames<siftvs::control::RobotStop>
+{
+  using E = siftvs::control::RobotStop;             //!< the enum named
+  static constexpr const char *what = "robot stop"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 5> table = {{{E::None, "none"},
+                                                        {E::JointLimit, "joint limit"},
+                                                        {E::Unreachable, "unreachable"},
+                                                        {E::WorkspaceLimit, "workspace limit"},
+                                                        {E::Fault, "fault"}}};
+};
+
+namespace siftvs::control
+{
+
+//! Name of a stop, for logs (EnumNames<RobotStop>: "joint limit", ...).
+std::string toString(RobotStop stop);
 
 //! Result of a robot command: ok(), or the reason and a message.
 struct RobotStatus

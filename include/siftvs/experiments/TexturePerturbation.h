@@ -16,6 +16,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <siftvs/EnumNames.h>
+
 namespace siftvs::experiments
 {
 
@@ -29,11 +31,27 @@ enum class TexturePerturbation
   StaticNoise         //!< the static Gaussian noise alone
 };
 
-//! Name of a texture perturbation ("none", "vitvs", "erase", "brightness-contrast", "static-noise").
-const char *toString(TexturePerturbation kind);
+} // namespace siftvs::experiments
 
-//! The texture perturbation of a name. \throw siftvs::Exception InvalidArgument naming the accepted ones.
-TexturePerturbation parseTexturePerturbation(const std::string &name);
+//! The names of TexturePerturbation, as `--perturbation` takes them and protocol.json writes them.
+template <>
+struct siftvs::EnumNames<siftvs::experiments::TexturePerturbation>
+{
+  using E = siftvs::experiments::TexturePerturbation;         //!< the enum named
+  static constexpr const char *what = "texture perturbation"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 5> table = {{{E::None, "none"},
+                                                        {E::Vitvs, "vitvs"},
+                                                        {E::Erase, "erase"},
+                                                        {E::BrightnessContrast, "brightness-contrast"},
+                                                        {E::StaticNoise, "static-noise"}}};
+};
+
+namespace siftvs::experiments
+{
+
+//! Name of a texture perturbation (EnumNames<TexturePerturbation>); parseName<TexturePerturbation>() reads it back.
+std::string toString(TexturePerturbation kind);
 
 //! The ViT-VS draw's distributions (the defaults are the protocol's).
 struct TexturePerturbationRanges

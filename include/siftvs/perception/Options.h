@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <string>
 
+#include <siftvs/EnumNames.h>
+
 namespace siftvs::perception
 {
 
@@ -287,5 +289,59 @@ std::string toString(Estimator estimator);
 int minimumModelMatches(Geometry geometry);
 
 } // namespace siftvs::perception
+
+
+//! The names of Geometry, as `--geometry` takes them and the logs write them.
+template <>
+struct siftvs::EnumNames<siftvs::perception::Geometry>
+{
+  using E = siftvs::perception::Geometry;         //!< the enum named
+  static constexpr const char *what = "geometry"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 3> table = {
+      {{E::None, "none"}, {E::Homography, "homography"}, {E::Fundamental, "fundamental"}}};
+};
+
+//! The names of FullMatcher, as `--full-matcher` takes them and the logs write them.
+template <>
+struct siftvs::EnumNames<siftvs::perception::FullMatcher>
+{
+  using E = siftvs::perception::FullMatcher;          //!< the enum named
+  static constexpr const char *what = "full matcher"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 2> table = {{{E::Exhaustive, "exhaustive"}, {E::KdTree, "kd-tree"}}};
+};
+
+//! The names of Estimator, as `--estimator` takes them and the logs write them.
+template <>
+struct siftvs::EnumNames<siftvs::perception::Estimator>
+{
+  using E = siftvs::perception::Estimator;         //!< the enum named
+  static constexpr const char *what = "estimator"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 4> table = {{{E::Ransac, "ransac"},
+                                                        {E::UsacDefault, "usac-default"},
+                                                        {E::UsacFast, "usac-fast"},
+                                                        {E::UsacAccurate, "usac-accurate"}}};
+};
+
+//! The names of RefineStatus, for logs.
+template <>
+struct siftvs::EnumNames<siftvs::perception::RefineStatus>
+{
+  using E = siftvs::perception::RefineStatus;              //!< the enum named
+  static constexpr const char *what = "refinement status"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 10> table = {{{E::Refined, "refined"},
+                                                         {E::BadGuess, "bad-guess"},
+                                                         {E::OutsideImage, "outside-image"},
+                                                         {E::FlatPatch, "flat-patch"},
+                                                         {E::NoConvergence, "no-convergence"},
+                                                         {E::ShiftTooLarge, "shift-too-large"},
+                                                         {E::ScaleChangeTooLarge, "scale-change-too-large"},
+                                                         {E::NonPositiveGain, "non-positive-gain"},
+                                                         {E::LowCorrelation, "low-correlation"},
+                                                         {E::Uncertain, "uncertain"}}};
+};
 
 #endif

@@ -22,6 +22,7 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpImagePoint.h>
 
+#include <siftvs/EnumNames.h>
 #include <siftvs/SiftPoint.h>
 #include <siftvs/perception/Options.h>
 
@@ -243,5 +244,21 @@ private:
 };
 
 } // namespace siftvs::perception
+
+
+//! The names of FallbackReason, for logs.
+template <>
+struct siftvs::EnumNames<siftvs::perception::FallbackReason>
+{
+  using E = siftvs::perception::FallbackReason;          //!< the enum named
+  static constexpr const char *what = "fallback reason"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 6> table = {{{E::None, "none"},
+                                                        {E::Disabled, "disabled"},
+                                                        {E::NoPrediction, "no-prediction"},
+                                                        {E::TooFewTracked, "too-few-tracked"},
+                                                        {E::InlierDrop, "inlier-drop"},
+                                                        {E::LowInlierRatio, "low-inlier-ratio"}}};
+};
 
 #endif

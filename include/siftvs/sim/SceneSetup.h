@@ -14,6 +14,7 @@
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <siftvs/EnumNames.h>
 #include <siftvs/control/Robot.h>
 #include <siftvs/sim/KatanaArm.h>
 #include <siftvs/sim/Model.h>
@@ -31,8 +32,23 @@ enum class RobotKind
   FreeCamera //!< a camera on a mocap body (4DOF or 6DOF)
 };
 
-//! Name of a robot kind ("katana", "free camera").
-const char *toString(RobotKind kind);
+} // namespace siftvs::sim
+
+//! The names of RobotKind, for logs.
+template <>
+struct siftvs::EnumNames<siftvs::sim::RobotKind>
+{
+  using E = siftvs::sim::RobotKind;                 //!< the enum named
+  static constexpr const char *what = "robot kind"; //!< for error messages
+  static constexpr std::array<EnumName<E>, 2> table = {
+      {{E::Katana, "katana"}, {E::FreeCamera, "free camera"}}}; //!< one name each
+};
+
+namespace siftvs::sim
+{
+
+//! Name of a robot kind (EnumNames<RobotKind>: "katana", "free camera").
+std::string toString(RobotKind kind);
 
 //! A scene to set up.
 struct SceneSpec
