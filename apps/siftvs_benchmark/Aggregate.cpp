@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <siftvs/experiments/RunSummary.h>
+
 #include "Statistics.h"
 
 namespace siftvs::benchmark
@@ -251,7 +253,6 @@ nlohmann::json resultsJson(const std::vector<MethodSummary> &summaries, const nl
 {
   nlohmann::json methods = nlohmann::json::object();
   for (const MethodSummary &s : summaries) {
-    const control::StageTimes &t = s.medianTimes;
     nlohmann::json m = {{"n", s.n},
                         {"strict_successes", s.strictSuccesses},
                         {"strict_rate", rate(s.strictSuccesses, s.n)},
@@ -273,13 +274,7 @@ nlohmann::json resultsJson(const std::vector<MethodSummary> &summaries, const nl
                         {"median_max_deviation_mm", s.medianDeviationMm},
                         {"worst_max_deviation_mm", s.worstDeviationMm},
                         {"stop_reasons", s.stopReasons},
-                        {"median_times_ms",
-                         {{"render", t.render},
-                          {"extract", t.extract},
-                          {"match", t.match},
-                          {"verify", t.verify},
-                          {"features", t.features},
-                          {"control", t.control}}}};
+                        {"median_times_ms", experiments::stageTimesJson(s.medianTimes)}};
     nlohmann::json thirds = nlohmann::json::array();
     for (const ThirdSummary &third : s.thirds) {
       thirds.push_back({{"n", third.n},

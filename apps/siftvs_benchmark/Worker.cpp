@@ -40,18 +40,8 @@ std::optional<sim::Displacement> StartSource::draw(std::size_t index, unsigned i
 Worker::Worker(const BenchmarkConfig &config) : m_config(config), m_servo(config.servo)
 {
   for (const control::Method &method : config.methods) {
-    control::ControllerConfig c = config.controller;
-    c.method = method;
-    if (method.scheme == control::FeatureScheme::Points || method.scheme == control::FeatureScheme::Moments) {
-      // the baselines run as a ViSP user writes them: Z*, no feature gains, plain least squares, their own
-      // features
-      c.featureGains.clear();
-      c.depth = DepthMode::ConstantDesired;
-      c.robust = false;
-      c.depthFeature = control::ControllerConfig().depthFeature;
-    }
-    c.desiredDepth = m_servo.desiredDepth();
-    m_controllers.push_back(control::makeController(c));
+    // one set of settings for every method: each baseline takes what configFor() leaves it
+    m_controllers.push_back(m_servo.makeController(control::configFor(method, config.controller)));
   }
 }
 

@@ -73,9 +73,7 @@ control::RunScore runServo(const RunConfig &config)
   std::filesystem::create_directories(config.outDirectory);
   experiments::SimulatedServo servo(config.servo);
   sim::requireServoableDof(servo.scene().robotKind(), config.controller.dof);
-  control::ControllerConfig controllerConfig = config.controller;
-  controllerConfig.desiredDepth = servo.desiredDepth();
-  const std::unique_ptr<control::TwistController> controller = control::makeController(controllerConfig);
+  const std::unique_ptr<control::TwistController> controller = servo.makeController(config.controller);
   std::string why;
   if (!servo.moveToStart(config.initial, &why)) {
     throw Exception(Exception::Code::InvalidArgument, "the start pose: " + why + "; choose a smaller --initial");

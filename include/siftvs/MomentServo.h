@@ -107,7 +107,6 @@ struct EnumNames<DepthMode>
 
   \code
   siftvs::MomentServo servo(siftvs::Scheme::Decoupled4Dof);
-  servo.setLambda(0.5);
   servo.setDesiredDepth(0.25);
   vpColVector v = servo.computeControlLaw(correspondences); // (vx, vy, vz, wx, wy, wz), camera frame
   \endcode
@@ -115,14 +114,17 @@ struct EnumNames<DepthMode>
 class MomentServo
 {
 public:
-  //! Default translational speed limit (m/s), as vpSimulatorCamera.
-  static constexpr double kDefaultMaxLinearSpeed = 1.0;
-  //! Default rotational speed limit (rad/s), as vpSimulatorCamera (90 deg/s).
-  static constexpr double kDefaultMaxAngularSpeed = 1.5707963267948966;
+  //! The library's gain \f$ \lambda \f$, 1/s: 0.3 per 40 ms control period (ControllerConfig's default too).
+  static constexpr double kDefaultLambda = 7.5;
+  //! The library's translational speed limit, m/s (ControllerConfig's default too).
+  static constexpr double kDefaultMaxLinearSpeed = 0.2;
+  //! The library's rotational speed limit, rad/s (ControllerConfig's default too).
+  static constexpr double kDefaultMaxAngularSpeed = 1.0;
   //! Smallest accepted ratio of smallest to largest singular value of the controlled L.
   static constexpr double kMinConditionRatio = 1e-8;
 
-  //! A servo for \p scheme with \p controller; gain 0.5 1/s, Z* = 0.3 m, constant depth.
+  //! A servo for \p scheme with \p controller; gain kDefaultLambda, Z* = 0.3 m, constant depth, the default
+  //! speed limits.
   explicit MomentServo(Scheme scheme, Controller controller = Controller::FullInteraction);
   //! A copy: settings, features, depth and outlier state, and the last results.
   MomentServo(const MomentServo &other);

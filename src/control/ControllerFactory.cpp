@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include <siftvs/Exception.h>
 
@@ -105,6 +106,33 @@ std::string Method::name() const
 }
 
 
+namespace
+{
+
+// what a ViSP baseline does not take, as one tuple: configFor() resets it and makeController() compares it
+template <typename Config>
+auto siftMomentSettings(Config &c)
+{
+  return std::tie(c.method.oneToOne, c.featureGains, c.depth, c.robust, c.depthFeature);
+}
+
+bool isBaseline(FeatureScheme scheme) { return scheme == FeatureScheme::Points || scheme == FeatureScheme::Moments; }
+
+} // namespace
+
+
+// a baseline gets the defaults of the SIFT-moment settings
+ControllerConfig configFor(const Method &method, ControllerConfig config)
+{
+  config.method = method;
+  if (isBaseline(method.scheme)) {
+    const ControllerConfig defaults;
+    siftMomentSettings(config) = siftMomentSettings(defaults);
+  }
+  return config;
+}
+
+
 // the controller for a configuration
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
 {
@@ -130,8 +158,8 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
   case FeatureScheme::Moments:
     break;
   }
-  if (config.method.oneToOne || !config.featureGains.empty() || config.depth != DepthMode::ConstantDesired ||
-      config.robust || config.depthFeature != ControllerConfig().depthFeature) {
+  const ControllerConfig accepted = configFor(config.method, config);
+  if (siftMomentSettings(config) != siftMomentSettings(accepted)) {
     throw Exception(Exception::Code::InvalidArgument, "the one-to-one controller, feature gains, depth from scale, "
                                                       "robust means and a depth feature other than the default apply "
                                                       "to the SIFT-moment schemes (decoupled, coupled) only");

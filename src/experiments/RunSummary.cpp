@@ -45,7 +45,6 @@ nlohmann::json perturbationsJson(const Perturbations &p)
 // the score in the units of the logs (mm, deg, ms)
 nlohmann::json scoreJson(const control::RunScore &s)
 {
-  const control::StageTimes &t = s.medianTimes;
   return {{"converged", s.strictSuccess},
           {"stop_reason", control::toString(s.stopReason)},
           {"stop_message", s.stopMessage},
@@ -64,13 +63,15 @@ nlohmann::json scoreJson(const control::RunScore &s)
           {"max_deviation_mm", 1e3 * s.maxDeviation},
           {"max_distance_mm", 1e3 * s.maxDistance},
           {"mean_matches", s.meanInliers},
-          {"median_times_ms",
-           {{"render", t.render},
-            {"extract", t.extract},
-            {"match", t.match},
-            {"verify", t.verify},
-            {"features", t.features},
-            {"control", t.control}}}};
+          {"median_times_ms", stageTimesJson(s.medianTimes)}};
+}
+
+
+// one layout for every log that writes stage times
+nlohmann::json stageTimesJson(const control::StageTimes &t)
+{
+  return {{"render", t.render}, {"extract", t.extract},   {"match", t.match},
+          {"verify", t.verify}, {"features", t.features}, {"control", t.control}};
 }
 
 

@@ -112,4 +112,12 @@ control::LoopOutcome SimulatedServo::run(const sim::Displacement &start, control
   return loop.run();
 }
 
+// the scene knows Z*: no program copies it by hand
+std::unique_ptr<control::TwistController> SimulatedServo::makeController(const control::ControllerConfig &config) const
+{
+  control::ControllerConfig c = config;
+  c.desiredDepth = m_Zstar;
+  return control::makeController(c);
+}
+
 } // namespace siftvs::experiments

@@ -113,7 +113,7 @@ public:
   Scheme m_scheme;
   Controller m_controller;
   unsigned int m_dimension;
-  double m_lambda = 0.5;
+  double m_lambda = kDefaultLambda;
   Eigen::Matrix<double, 6, 1> m_featureGains = Eigen::Matrix<double, 6, 1>::Ones();
   double m_Zstar = 0.3;
   DepthMode m_depthMode = DepthMode::ConstantDesired;

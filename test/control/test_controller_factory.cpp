@@ -136,3 +136,40 @@ TEST(ControllerFactory, DepthFeatureNamesRoundTrip)
 
 } // namespace
 } // namespace siftvs::control
+
+namespace siftvs::control
+{
+namespace
+{
+
+// the one place that says what each method takes: the baselines lose the SIFT-moment settings, which
+// makeController() refuses for them, and the SIFT-moment schemes keep everything
+TEST(ControllerFactory, ConfigForGivesEachMethodWhatItTakes)
+{
+  ControllerConfig config;
+  config.dof = 6;
+  config.featureGains = {1, 1, 0.5, 1, 1, 1};
+  config.depth = DepthMode::ScalePlane;
+  config.robust = true;
+  config.depthFeature = ScaleMode::Mean;
+  config.gain = 3.0;
+  for (const Method &method : Method::all()) {
+    const ControllerConfig c = configFor(method, config);
+    EXPECT_EQ(c.method, method);
+    EXPECT_EQ(c.gain, 3.0) << "every method keeps the gain";
+    const bool baseline = method.scheme == FeatureScheme::Points || method.scheme == FeatureScheme::Moments;
+    EXPECT_EQ(c.featureGains.empty(), baseline) << method.name();
+    EXPECT_EQ(c.depth == DepthMode::ConstantDesired, baseline) << method.name();
+    EXPECT_EQ(c.robust, !baseline) << method.name();
+    EXPECT_EQ(c.depthFeature == ControllerConfig().depthFeature, baseline) << method.name();
+    EXPECT_NE(makeController(c), nullptr) << method.name() << ": what configFor gives is accepted";
+    ControllerConfig asked = config;
+    asked.method = method;
+    if (baseline) {
+      EXPECT_THROW(makeController(asked), Exception) << method.name() << " refuses what configFor removes";
+    }
+  }
+}
+
+} // namespace
+} // namespace siftvs::control

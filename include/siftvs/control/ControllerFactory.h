@@ -76,13 +76,13 @@ struct Method
 //! Everything makeController() needs.
 struct ControllerConfig
 {
-  Method method;                    //!< features and controller
-  int dof = 4;                      //!< 4: (v_x, v_y, v_z, omega_z); 6: all axes
-  double gain = 7.5;                //!< \f$ \lambda \f$, 1/s (7.5 is 0.3 per 40 ms period)
-  double desiredDepth = 0.25;       //!< Z*: depth of the target at the desired pose along the optical axis, m
-  double maxLinear = 0.2;           //!< twist limit, m/s
-  double maxAngular = 1.0;          //!< twist limit, rad/s
-  std::vector<double> featureGains; //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
+  Method method;                             //!< features and controller
+  int dof = 4;                               //!< 4: (v_x, v_y, v_z, omega_z); 6: all axes
+  double gain = MomentServo::kDefaultLambda; //!< \f$ \lambda \f$, 1/s (7.5: 0.3 per 40 ms period)
+  double desiredDepth = 0.25;                //!< Z*: depth of the target at the desired pose along the optical axis, m
+  double maxLinear = MomentServo::kDefaultMaxLinearSpeed;   //!< twist limit, m/s (0.2)
+  double maxAngular = MomentServo::kDefaultMaxAngularSpeed; //!< twist limit, rad/s (1.0)
+  std::vector<double> featureGains;             //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
   DepthMode depth = DepthMode::ConstantDesired; //!< depth model of the SIFT-moment schemes (the baselines use Z*)
   bool robust = false; //!< SIFT-moment schemes: trimmed means (MomentServo::setOutlierRejection)
   /*!
@@ -94,10 +94,19 @@ struct ControllerConfig
 };
 
 /*!
+  \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments) run as a
+  ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one controller, feature gains, a
+  depth model other than Z*, robust means, the depth feature) go back to their defaults for them; the
+  SIFT-moment schemes keep every setting. The one place that says what each method takes.
+*/
+ControllerConfig configFor(const Method &method, ControllerConfig config);
+
+/*!
   \brief The controller for a configuration.
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
-  depth mode other than Z*, robust means or a depth feature other than the mean scale on a ViSP baseline.
+  depth mode other than Z*, robust means or a depth feature other than the default on a ViSP baseline
+  (a configuration that configFor() would change).
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
 

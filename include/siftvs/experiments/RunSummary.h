@@ -27,6 +27,10 @@ nlohmann::json perturbationsJson(const Perturbations &p);
 */
 nlohmann::json scoreJson(const control::RunScore &score);
 
+//! The stage times as summary.json and results.json write them: {"render", "extract", "match", "verify",
+//! "features", "control"}, ms.
+nlohmann::json stageTimesJson(const control::StageTimes &times);
+
 /*!
   \brief Writes DIR/summary.json: scoreJson(score), "config": \p config, "feature_names".
   \throw siftvs::Exception IoError.

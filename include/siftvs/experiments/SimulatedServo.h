@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include <siftvs/control/ControllerFactory.h>
 #include <siftvs/control/ServoLoop.h>
 #include <siftvs/control/TwistController.h>
 #include <siftvs/experiments/Perturbations.h>
@@ -72,6 +73,13 @@ public:
   //! Z* as the controller is given it: the target's depth at the reference pose along the optical
   //! axis, m, times (1 + depth error).
   double desiredDepth() const { return m_Zstar; }
+  /*!
+    \brief The controller of \p config for this scene: control::makeController(\p config) with Z* =
+    desiredDepth() (m), whatever \p config.desiredDepth says.
+    \throw siftvs::Exception (InvalidArgument) as makeController(), e.g. for a setting \p config's method
+    does not take (control::configFor() gives the configuration it takes).
+  */
+  std::unique_ptr<control::TwistController> makeController(const control::ControllerConfig &config) const;
   //! The intrinsics the controller and the matcher use (perturbed by the intrinsics error).
   const vpCameraParameters &controllerIntrinsics() const { return m_controllerCam; }
   //! The true camera pose in the reference camera frame, cdMc (ground truth).
