@@ -37,7 +37,8 @@ SimulatedServo::SimulatedServo(const SimulatedServoSpec &spec)
   const control::RobotStatus status = m_robot->moveTo(m_scene.referencePose(spec.reference));
   if (!status.ok()) {
     throw Exception(Exception::Code::InvalidArgument,
-                    "the reference pose: " + status.message + "; choose another --reference");
+                    "SimulatedServoSpec::reference: the robot cannot reach the reference pose (" + status.message +
+                        ")");
   }
   m_scene.model().forward();
   m_wMcRef = m_scene.cameraPose(); // where the robot got (within its reach tolerance): the image's pose

@@ -112,7 +112,8 @@ SceneSetup::SceneSetup(const SceneSpec &spec) : m_spec(spec)
   if (!spec.texture.empty()) {
     const int texture = targetGeometry(*m_model).textureId;
     if (texture < 0) {
-      throw Exception(Exception::Code::InvalidArgument, "--texture: the scene's target has no texture");
+      throw Exception(Exception::Code::InvalidArgument,
+                      "SceneSpec::texture: the scene's target has no texture to replace");
     }
     replaceTexture(*m_model->model(), texture, spec.texture);
   }
