@@ -31,6 +31,86 @@ enum class Step
   StopBefore //!< nothing was done in this iteration: the run ends at its pose
 };
 
+
+// iterate()'s observe step, apart so its two failure reasons read in one place: false with outcome filled on a throw
+bool observeInto(Observer &observer, Correspondences &correspondences, IterationRecord &record, LoopOutcome &outcome)
+{
+  try {
+    observer.observe(correspondences);
+    record.observation = observer.lastStats();
+  }
+  catch (const Exception &e) {
+    record.observation = observer.lastStats();
+    outcome.reason =
+        e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches : StopReason::PerceptionError;
+    outcome.message = e.what();
+    return false;
+  }
+  catch (const std::exception &e) { // e.g. an OpenCV or ViSP error inside a user's observer
+    record.observation = observer.lastStats();
+    outcome.reason = StopReason::PerceptionError;
+    outcome.message = e.what();
+    return false;
+  }
+  record.observed = true;
+  record.times = record.observation.times;
+  return true;
+}
+
+
+// iterate()'s control step, apart so all the controller's failures read in one place: nullptr with outcome filled
+const vpColVector *controlledTwist(TwistController &controller, const Correspondences &correspondences,
+                                   LoopOutcome &outcome)
+{
+  const vpColVector *twist = nullptr;
+  try {
+    twist = &controller.computeControlLaw(correspondences);
+  }
+  catch (const Exception &e) { // too few left after the controller's own checks: the view is lost
+    outcome.reason =
+        e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches : StopReason::ControllerError;
+    outcome.message = e.what();
+    return nullptr;
+  }
+  catch (const std::exception &e) { // ViSP inside a baseline, or a user's controller
+    outcome.reason = StopReason::ControllerError;
+    outcome.message = e.what();
+    return nullptr;
+  }
+  bool finite = twist->size() == 6;
+  for (unsigned int i = 0; finite && i < 6; ++i) {
+    finite = std::isfinite((*twist)[i]);
+  }
+  if (!finite) { // the controllers guarantee it; the loop does not trust a user's controller
+    outcome.reason = StopReason::ControllerError;
+    outcome.message = "the controller returned a twist that is not six finite numbers";
+    return nullptr;
+  }
+  return twist;
+}
+
+
+// iterate()'s move step, apart so a throwing robot reads as a refusing one: the status of v held for one period
+RobotStatus applyForOnePeriod(Robot &robot, const vpColVector &v, double period)
+{
+  try {
+    return robot.applyTwist(v, period);
+  }
+  catch (const std::exception &e) {
+    return {RobotStop::Fault, e.what()};
+  }
+}
+
+
+// the Settled message, apart because iterate() builds it only once, when the run ends: thresholds in mm and deg
+std::string settledMessage(const SettleCriterion &settle)
+{
+  std::ostringstream message;
+  message << std::setprecision(3) << "the commanded motion averaged below " << 1e3 * settle.translation << " mm and "
+          << settle.rotation * 180.0 / M_PI << " deg over " << settle.iterations << " iterations";
+  return message.str();
+}
+
 } // namespace
 
 
@@ -107,48 +187,11 @@ bool ServoLoop::settled(const vpColVector &v)
 // observe, control, move: fills record and, when the run ends, outcome
 bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
 {
-  try {
-    m_observer.observe(m_correspondences);
-    record.observation = m_observer.lastStats();
-  }
-  catch (const Exception &e) {
-    record.observation = m_observer.lastStats();
-    outcome.reason =
-        e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches : StopReason::PerceptionError;
-    outcome.message = e.what();
+  if (!observeInto(m_observer, m_correspondences, record, outcome)) {
     return true;
   }
-  catch (const std::exception &e) { // e.g. an OpenCV or ViSP error inside a user's observer
-    record.observation = m_observer.lastStats();
-    outcome.reason = StopReason::PerceptionError;
-    outcome.message = e.what();
-    return true;
-  }
-  record.observed = true;
-  record.times = record.observation.times;
-
-  const vpColVector *twist = nullptr;
-  try {
-    twist = &m_controller.computeControlLaw(m_correspondences);
-  }
-  catch (const Exception &e) { // too few left after the controller's own checks: the view is lost
-    outcome.reason =
-        e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches : StopReason::ControllerError;
-    outcome.message = e.what();
-    return true;
-  }
-  catch (const std::exception &e) { // ViSP inside a baseline, or a user's controller
-    outcome.reason = StopReason::ControllerError;
-    outcome.message = e.what();
-    return true;
-  }
-  bool finite = twist->size() == 6;
-  for (unsigned int i = 0; finite && i < 6; ++i) {
-    finite = std::isfinite((*twist)[i]);
-  }
-  if (!finite) { // the controllers guarantee it; the loop does not trust a user's controller
-    outcome.reason = StopReason::ControllerError;
-    outcome.message = "the controller returned a twist that is not six finite numbers";
+  const vpColVector *twist = controlledTwist(m_controller, m_correspondences, outcome);
+  if (twist == nullptr) {
     return true;
   }
   for (unsigned int i = 0; i < 6; ++i) {
@@ -164,13 +207,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   }
 
   const auto t0 = Clock::now();
-  RobotStatus status;
-  try {
-    status = m_robot.applyTwist(v, m_options.period);
-  }
-  catch (const std::exception &e) {
-    status = {RobotStop::Fault, e.what()};
-  }
+  const RobotStatus status = applyForOnePeriod(m_robot, v, m_options.period);
   record.times.control = timings.control + msSince(t0);
   record.commanded = true;
   ++outcome.iterations;
@@ -181,11 +218,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   }
   if (settled(v)) {
     outcome.reason = StopReason::Settled;
-    std::ostringstream message;
-    message << std::setprecision(3) << "the commanded motion averaged below " << 1e3 * m_options.settle.translation
-            << " mm and " << m_options.settle.rotation * 180.0 / M_PI << " deg over " << m_options.settle.iterations
-            << " iterations";
-    outcome.message = message.str();
+    outcome.message = settledMessage(m_options.settle);
     return true;
   }
   return false;
