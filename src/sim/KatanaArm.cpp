@@ -325,25 +325,7 @@ void KatanaArm::applyCameraTwist(const vpColVector &v_c, double period, TwistRes
   }
   computeJacobian(d);
   solveDls(v_c.data, qdot.data());
-
-  double scale = 1.0;
-  for (std::size_t j = 0; j < kJoints; ++j) {
-    if (std::fabs(qdot[j]) > m_velocityLimit[j]) {
-      scale = std::min(scale, m_velocityLimit[j] / std::fabs(qdot[j]));
-    }
-  }
-  result.velocityScale = scale;
-  for (std::size_t j = 0; j < kJoints; ++j) {
-    qdot[j] *= scale;
-    result.startPosition[j] = q0[j];
-    result.askedVelocity[j] = qdot[j];
-    const double lo = (m_lower[j] + m_options.limitMargin - q0[j]) / duration;
-    const double hi = (m_upper[j] - m_options.limitMargin - q0[j]) / duration;
-    const double clipped = std::min(std::max(qdot[j], std::min(lo, 0.0)), std::max(hi, 0.0));
-    // Outside the margin already: only motion back towards the range is allowed.
-    result.positionClipped[j] = clipped != qdot[j];
-    qdot[j] = clipped;
-  }
+  limitJointVelocity(q0, duration, qdot, result);
 
   const vpHomogeneousMatrix wMc0 = wMc();
   const ControlLoop loop{m_model->model(),
@@ -368,6 +350,30 @@ void KatanaArm::applyCameraTwist(const vpColVector &v_c, double period, TwistRes
     result.jointVelocity[static_cast<unsigned int>(j)] = qdot[j];
   }
   result.duration = duration;
+}
+
+// Apart so applyCameraTwist() reads as its steps: one speed scale for all joints keeps the twist's direction.
+void KatanaArm::limitJointVelocity(const std::array<double, kJoints> &q0, double duration,
+                                   std::array<double, kJoints> &qdot, TwistResult &result) const
+{
+  double scale = 1.0;
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    if (std::fabs(qdot[j]) > m_velocityLimit[j]) {
+      scale = std::min(scale, m_velocityLimit[j] / std::fabs(qdot[j]));
+    }
+  }
+  result.velocityScale = scale;
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    qdot[j] *= scale;
+    result.startPosition[j] = q0[j];
+    result.askedVelocity[j] = qdot[j];
+    const double lo = (m_lower[j] + m_options.limitMargin - q0[j]) / duration;
+    const double hi = (m_upper[j] - m_options.limitMargin - q0[j]) / duration;
+    const double clipped = std::min(std::max(qdot[j], std::min(lo, 0.0)), std::max(hi, 0.0));
+    // Outside the margin already: only motion back towards the range is allowed.
+    result.positionClipped[j] = clipped != qdot[j];
+    qdot[j] = clipped;
+  }
 }
 
 // Gauss-Newton on the live state: q += DLS(J, log(cMc_desired)).

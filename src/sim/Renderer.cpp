@@ -21,13 +21,8 @@ constexpr int kSurfaceSize = 16;
 constexpr int kQualitySamples = 4; // llvmpipe's maximum
 constexpr int kMaxImageSide = 8192;
 
-} // namespace
-
-// OSMesaDestroyContext.
-void Renderer::ContextDeleter::operator()(osmesa_context *ctx) const noexcept { OSMesaDestroyContext(ctx); }
-
-// Order matters: context current, then mjv_makeScene and mjr_makeContext (reference 1).
-Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m), m_options(options)
+// Apart so the constructor reads as its steps: InvalidArgument before anything is installed or made.
+void checkArguments(const mjModel *m, const RenderOptions &options)
 {
   if (m == nullptr) {
     throw Exception(Exception::Code::InvalidArgument, "siftvs::sim::Renderer: null model");
@@ -37,15 +32,32 @@ Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m),
                     "siftvs::sim::Renderer: image size must be in 1.." + std::to_string(kMaxImageSide) + ", got " +
                         std::to_string(options.width) + "x" + std::to_string(options.height));
   }
-  installErrorHandlers();
+}
 
-  // A compatibility context: MuJoCo 2.2 draws with fixed-function GL 1.5 + ARB_framebuffer_object.
-  m_context.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr));
-  if (!m_context) {
-    throw Exception(Exception::Code::RenderError, "siftvs::sim::Renderer: OSMesaCreateContextExt failed");
+// A shallow copy carries this renderer's buffer size and sample count without editing the model.
+mjModel sizedCopy(const mjModel &m, const RenderOptions &options)
+{
+  mjModel sized = m;
+  sized.vis.global.offwidth = options.width;
+  sized.vis.global.offheight = options.height;
+  sized.vis.quality.offsamples = options.quality ? kQualitySamples : 0;
+  if (!options.quality) {
+    sized.vis.quality.shadowsize = 0; // no shadow FBO at all
   }
-  m_surface.resize(static_cast<std::size_t>(4) * kSurfaceSize * kSurfaceSize);
-  makeCurrent();
+  return sized;
+}
+
+} // namespace
+
+// OSMesaDestroyContext.
+void Renderer::ContextDeleter::operator()(osmesa_context *ctx) const noexcept { OSMesaDestroyContext(ctx); }
+
+// Order matters: context current, then mjv_makeScene and mjr_makeContext (reference 1).
+Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m), m_options(options)
+{
+  checkArguments(m, options);
+  installErrorHandlers();
+  createContext();
 
   const std::size_t pixels = static_cast<std::size_t>(options.width) * options.height;
   m_rgbGl.resize(3 * pixels);
@@ -58,18 +70,39 @@ Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m),
   mjv_defaultScene(&m_scene);
   mjr_defaultContext(&m_gl);
 
-  // A shallow copy carries this renderer's buffer size and sample count without editing the model.
-  mjModel sized = *m;
-  sized.vis.global.offwidth = options.width;
-  sized.vis.global.offheight = options.height;
-  sized.vis.quality.offsamples = options.quality ? kQualitySamples : 0;
-  if (!options.quality) {
-    sized.vis.quality.shadowsize = 0; // no shadow FBO at all
+  makeMujocoContext(sizedCopy(*m, options));
+  checkOffscreenBuffer();
+
+  // Scene flags are set by mjv_makeScene, so they are changed after it.
+  const mjtByte on = options.quality ? 1 : 0;
+  m_scene.flags[mjRND_SHADOW] = on;
+  m_scene.flags[mjRND_REFLECTION] = on;
+  m_scene.flags[mjRND_SKYBOX] = on;
+  m_scene.flags[mjRND_HAZE] = on;
+
+  m_near = m->vis.map.znear * m->stat.extent;
+  m_far = m->vis.map.zfar * m->stat.extent;
+}
+
+// Apart so the constructor reads as its steps: current before MuJoCo's first GL call, which GLAD binds to.
+void Renderer::createContext()
+{
+  // A compatibility context: MuJoCo 2.2 draws with fixed-function GL 1.5 + ARB_framebuffer_object.
+  m_context.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr));
+  if (!m_context) {
+    throw Exception(Exception::Code::RenderError, "siftvs::sim::Renderer: OSMesaCreateContextExt failed");
   }
+  m_surface.resize(static_cast<std::size_t>(4) * kSurfaceSize * kSurfaceSize);
+  makeCurrent();
+}
+
+// Apart because the destructor does not run for a throwing constructor, so this step frees what it made itself.
+void Renderer::makeMujocoContext(const mjModel &sized)
+{
   mjvScene *scene = &m_scene;
   mjrContext *gl = &m_gl;
   const mjModel *sizedPtr = &sized;
-  const int maxGeoms = options.maxGeoms;
+  const int maxGeoms = m_options.maxGeoms;
   try {
     guardMujoco(Exception::Code::RenderError, "siftvs::sim::Renderer: mjv_makeScene",
                 [sizedPtr, scene, maxGeoms] { mjv_makeScene(sizedPtr, scene, maxGeoms); });
@@ -88,28 +121,23 @@ Renderer::Renderer(const mjModel *m, const RenderOptions &options) : m_model(m),
     mjv_freeScene(&m_scene); // safe on a defaulted scene, and frees a partly made one
     throw;
   }
+}
+
+// Apart so the constructor reads as its steps; MuJoCo can fall back silently, so what it made is checked and freed.
+void Renderer::checkOffscreenBuffer()
+{
   if (m_gl.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&m_gl);
     mjv_freeScene(&m_scene);
     throw Exception(Exception::Code::RenderError, "siftvs::sim::Renderer: the offscreen framebuffer is not available");
   }
-  if (m_gl.offWidth != options.width || m_gl.offHeight != options.height) {
+  if (m_gl.offWidth != m_options.width || m_gl.offHeight != m_options.height) {
     mjr_freeContext(&m_gl);
     mjv_freeScene(&m_scene);
     throw Exception(Exception::Code::RenderError, "siftvs::sim::Renderer: MuJoCo made a " +
                                                       std::to_string(m_gl.offWidth) + "x" +
                                                       std::to_string(m_gl.offHeight) + " offscreen buffer");
   }
-
-  // Scene flags are set by mjv_makeScene, so they are changed after it.
-  const mjtByte on = options.quality ? 1 : 0;
-  m_scene.flags[mjRND_SHADOW] = on;
-  m_scene.flags[mjRND_REFLECTION] = on;
-  m_scene.flags[mjRND_SKYBOX] = on;
-  m_scene.flags[mjRND_HAZE] = on;
-
-  m_near = m->vis.map.znear * m->stat.extent;
-  m_far = m->vis.map.zfar * m->stat.extent;
 }
 
 // mjr_freeContext must run with the owning context current.

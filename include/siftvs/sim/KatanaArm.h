@@ -164,6 +164,10 @@ private:
   void computeJacobian(const mjData *d) const;
   //! Solves the damped least squares for m_J and v into qdot.
   void solveDls(const double *v, double *qdot) const;
+  //! Scales \p qdot down to the velocity limits, then clips it so that no joint leaves its range (less the margin)
+  //! within \p duration from \p q0; records the scale, start, asked velocity and clipped joints in \p result.
+  void limitJointVelocity(const std::array<double, kJoints> &q0, double duration, std::array<double, kJoints> &qdot,
+                          TwistResult &result) const;
   //! Sets qpos of the arm in d and updates the kinematics needed by mj_jac and the camera pose.
   void setArmKinematics(mjData *d, const double *q) const;
   //! Servo targets that hold the current configuration.

@@ -110,6 +110,12 @@ private:
     void operator()(osmesa_context *ctx) const noexcept;
   };
 
+  //! Creates the OSMesa context and its small surface, and makes it current.
+  void createContext();
+  //! mjv_makeScene and mjr_makeContext (offscreen buffer selected) from \p sized; frees both if either throws.
+  void makeMujocoContext(const mjModel &sized);
+  //! Frees the scene and GL context, and throws RenderError, unless the offscreen buffer is current and sized as asked.
+  void checkOffscreenBuffer();
   //! Makes this renderer's context current (cheap when it already is).
   void makeCurrent();
   //! Renders into m_rgbGl / m_depthGl (bottom row first, raw depth in [0, 1]).
