@@ -60,6 +60,13 @@ public:
   const std::vector<cv::Point2f> &predicted() const { return m_predicted; }
 
 private:
+  //! Fills m_predicted with H · each reference keypoint (NaN on or behind the horizon of \p H).
+  void predict(const std::vector<cv::KeyPoint> &refKps, const cv::Matx33d &H);
+  //! The distance and ratio tests per current keypoint against its window in m_grid, into m_candidates,
+  //! m_bestOfRef and m_argOfRef. \return the current keypoints with at least one candidate.
+  std::size_t selectCandidates(const std::vector<cv::KeyPoint> &current, const cv::Mat &descriptors,
+                               const cv::Mat &refDesc, float radius);
+
   double m_ratio;
   bool m_oneToOne;
   double m_maxDescriptorDistance;

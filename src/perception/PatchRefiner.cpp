@@ -174,6 +174,40 @@ void referenceRowMoments(const float *T, const float *Tu, const float *Tv, const
   }
 }
 
+#if defined(__SSE2__)
+// apart so sampleRow() reads as sample-then-sum: the bicubic samples at four positions (lanes), relative to \p base
+inline __m128 bicubic4(const float *base, std::ptrdiff_t step, __m128 u, __m128 v)
+{
+  __m128i ui;
+  __m128i vi;
+  const __m128 fu = _mm_sub_ps(u, floor4(u, ui));
+  const __m128 fv = _mm_sub_ps(v, floor4(v, vi));
+  __m128 wx[4];
+  __m128 wy[4];
+  cubicWeights4(fu, wx);
+  cubicWeights4(fv, wy);
+  alignas(16) int xs[4];
+  alignas(16) int ys[4];
+  alignas(16) float wys[4][4];
+  _mm_store_si128(reinterpret_cast<__m128i *>(xs), ui);
+  _mm_store_si128(reinterpret_cast<__m128i *>(ys), vi);
+  for (int r = 0; r < 4; ++r) {
+    _mm_store_ps(wys[r], wy[r]);
+  }
+  __m128 col[4]; // per sample: its four columns combined over the four rows
+  for (int j = 0; j < 4; ++j) {
+    const float *p = base + static_cast<std::ptrdiff_t>(ys[j]) * step + xs[j];
+    __m128 c = _mm_mul_ps(_mm_loadu_ps(p), _mm_set1_ps(wys[0][j]));
+    c = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + step), _mm_set1_ps(wys[1][j])));
+    c = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + 2 * step), _mm_set1_ps(wys[2][j])));
+    col[j] = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + 3 * step), _mm_set1_ps(wys[3][j])));
+  }
+  _MM_TRANSPOSE4_PS(col[0], col[1], col[2], col[3]); // now col[i] = tap i of the four samples
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(wx[0], col[0]), _mm_mul_ps(wx[1], col[1])),
+                    _mm_add_ps(_mm_mul_ps(wx[2], col[2]), _mm_mul_ps(wx[3], col[3])));
+}
+#endif
+
 // the samples k = 0…n−1 of one row at (u0 + k·au, v0 + k·av) relative to \p base: four at a time with SSE2
 // (weights and sums across samples, taps per sample), the rest one by one
 RowSums sampleRow(const float *base, std::ptrdiff_t step, float u0, float v0, float au, float av, int n, const float *T,
@@ -195,33 +229,7 @@ RowSums sampleRow(const float *base, std::ptrdiff_t step, float u0, float v0, fl
     const __m128 kk = _mm_add_ps(_mm_set1_ps(static_cast<float>(k)), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f));
     const __m128 u = _mm_add_ps(_mm_set1_ps(u0), _mm_mul_ps(kk, _mm_set1_ps(au)));
     const __m128 v = _mm_add_ps(_mm_set1_ps(v0), _mm_mul_ps(kk, _mm_set1_ps(av)));
-    __m128i ui;
-    __m128i vi;
-    const __m128 fu = _mm_sub_ps(u, floor4(u, ui));
-    const __m128 fv = _mm_sub_ps(v, floor4(v, vi));
-    __m128 wx[4];
-    __m128 wy[4];
-    cubicWeights4(fu, wx);
-    cubicWeights4(fv, wy);
-    alignas(16) int xs[4];
-    alignas(16) int ys[4];
-    alignas(16) float wys[4][4];
-    _mm_store_si128(reinterpret_cast<__m128i *>(xs), ui);
-    _mm_store_si128(reinterpret_cast<__m128i *>(ys), vi);
-    for (int r = 0; r < 4; ++r) {
-      _mm_store_ps(wys[r], wy[r]);
-    }
-    __m128 col[4]; // per sample: its four columns combined over the four rows
-    for (int j = 0; j < 4; ++j) {
-      const float *p = base + static_cast<std::ptrdiff_t>(ys[j]) * step + xs[j];
-      __m128 c = _mm_mul_ps(_mm_loadu_ps(p), _mm_set1_ps(wys[0][j]));
-      c = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + step), _mm_set1_ps(wys[1][j])));
-      c = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + 2 * step), _mm_set1_ps(wys[2][j])));
-      col[j] = _mm_add_ps(c, _mm_mul_ps(_mm_loadu_ps(p + 3 * step), _mm_set1_ps(wys[3][j])));
-    }
-    _MM_TRANSPOSE4_PS(col[0], col[1], col[2], col[3]); // now col[i] = tap i of the four samples
-    const __m128 I = _mm_add_ps(_mm_add_ps(_mm_mul_ps(wx[0], col[0]), _mm_mul_ps(wx[1], col[1])),
-                                _mm_add_ps(_mm_mul_ps(wx[2], col[2]), _mm_mul_ps(wx[3], col[3])));
+    const __m128 I = bicubic4(base, step, u, v);
     const __m128 t = _mm_loadu_ps(T + k);
     const __m128 r = _mm_sub_ps(_mm_sub_ps(I, _mm_mul_ps(gv, t)), bv);
     const __m128 ur = _mm_mul_ps(_mm_loadu_ps(Tu + k), r);
@@ -261,6 +269,329 @@ double wrapPi(double a)
 {
   a = std::remainder(a, 2.0 * M_PI);
   return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+// the steps of PatchRefiner::refineWith(), below: one patch's layout, H0, the Gauss–Newton loop, the checks
+
+using Matrix8 = Eigen::Matrix<double, 8, 8>;
+using Vector8 = Eigen::Matrix<double, 8, 1>;
+using Ldlt = Eigen::LDLT<Matrix8>;
+using Corners = double[4][2]; //!< the offsets d of the patch's four corners
+
+//! Where one patch lies: the reference pixels p = round(x_r) + k, k ∈ {−h…h}², at the offsets d = p − x_r.
+struct PatchLayout
+{
+  int h = 0;          //!< half side, px
+  int side = 0;       //!< 2h + 1
+  double count = 0.0; //!< side², the samples
+  long pu = 0;        //!< round(x_r.x), reference px
+  long pv = 0;        //!< round(x_r.y)
+  double ou = 0.0;    //!< pu − x_r.x, reference px
+  double ov = 0.0;    //!< pv − x_r.y
+};
+
+//! The per-patch buffers of PatchRefiner::Scratch, row-major over the patch (du: one row).
+struct PatchSamples
+{
+  float *T;  //!< reference samples
+  float *Tu; //!< their derivatives along u
+  float *Tv; //!< along v
+  float *du; //!< the offsets du of one row
+};
+
+//! H0 = Σ J0 J0ᵀ (upper triangle), with Σ T and Σ T².
+struct NormalSums
+{
+  double H[8][8] = {}; //!< upper triangle of H0
+  double sT = 0.0;     //!< Σ T
+  double sTT = 0.0;    //!< Σ T²
+};
+
+//! The Gauss–Newton iterate of one patch, and the correlation sums at its last linearisation.
+struct Iterate
+{
+  cv::Point2d c;          //!< centre, current px
+  cv::Matx22d A;          //!< local affine map
+  double g = 1.0;         //!< gain
+  double bias = 0.0;      //!< bias, grey levels
+  double sI = 0.0;        //!< Σ I
+  double sII = 0.0;       //!< Σ I²
+  double sIT = 0.0;       //!< Σ I·T
+  int it = 0;             //!< steps computed
+  bool converged = false; //!< the last step was below convergencePx
+};
+
+// apart so refineWith() reads as its steps: the patch at round(x_r) and its du; false if T's taps leave the image
+bool layOut(const cv::Point2d &xr, int h, const cv::Mat &reference, PatchLayout &l, float *du)
+{
+  // false too for a non-finite x_r; the five-tap derivatives need two more pixels on each side
+  l.h = h;
+  l.side = 2 * h + 1;
+  l.count = static_cast<double>(l.side * l.side);
+  if (!std::isfinite(xr.x) || !std::isfinite(xr.y)) {
+    return false;
+  }
+  l.pu = std::lround(xr.x);
+  l.pv = std::lround(xr.y);
+  if (l.pu - h < 2 || l.pv - h < 2 || l.pu + h > reference.cols - 3 || l.pv + h > reference.rows - 3) {
+    return false;
+  }
+  l.ou = static_cast<double>(l.pu) - xr.x;
+  l.ov = static_cast<double>(l.pv) - xr.y;
+  for (int ku = -h; ku <= h; ++ku) {
+    du[ku + h] = static_cast<float>(ku + l.ou);
+  }
+  return true;
+}
+
+// apart so loadReference() reads as copy-then-sum: one row's moments \p m into H0, with the row's dv applied
+void addRowMoments(const float m[kRowMoments], double dv, NormalSums &n)
+{
+  const float uu0 = m[0], uu1 = m[1], uu2 = m[2], uv0 = m[3], uv1 = m[4], uv2 = m[5], vv0 = m[6], vv1 = m[7],
+              vv2 = m[8], ut0 = m[9], ut1 = m[10], vt0 = m[11], vt1 = m[12], u0 = m[13], u1 = m[14], v0 = m[15],
+              v1 = m[16], tt = m[17], t0 = m[18];
+  const double dv2 = dv * dv;
+  double(&H)[8][8] = n.H;
+  H[0][0] += uu0;
+  H[0][1] += uv0;
+  H[1][1] += vv0;
+  H[0][2] += uu1;
+  H[0][3] += dv * uu0;
+  H[0][4] += uv1;
+  H[0][5] += dv * uv0;
+  H[1][2] += uv1;
+  H[1][3] += dv * uv0;
+  H[1][4] += vv1;
+  H[1][5] += dv * vv0;
+  H[2][2] += uu2;
+  H[2][3] += dv * uu1;
+  H[2][4] += uv2;
+  H[2][5] += dv * uv1;
+  H[3][3] += dv2 * uu0;
+  H[3][4] += dv * uv1;
+  H[3][5] += dv2 * uv0;
+  H[4][4] += vv2;
+  H[4][5] += dv * vv1;
+  H[5][5] += dv2 * vv0;
+  H[0][6] -= ut0;
+  H[1][6] -= vt0;
+  H[2][6] -= ut1;
+  H[3][6] -= dv * ut0;
+  H[4][6] -= vt1;
+  H[5][6] -= dv * vt0;
+  H[0][7] -= u0;
+  H[1][7] -= v0;
+  H[2][7] -= u1;
+  H[3][7] -= dv * u0;
+  H[4][7] -= v1;
+  H[5][7] -= dv * v0;
+  n.sTT += tt;
+  n.sT += t0;
+}
+
+// apart so refineWith() reads as its steps: the patch's reference planes into s, and H0 summed from them by rows
+void loadReference(const cv::Mat &reference, const PatchLayout &l, const PatchSamples &s, NormalSums &n)
+{
+  // dv is constant along a row, so each row sums products with 1, du, du² and the row's dv is applied to the sums
+  const int h = l.h;
+  const int side = l.side;
+  for (int kv = -h; kv <= h; ++kv) {
+    const float *px = reference.ptr<float>(static_cast<int>(l.pv) + kv) + 3 * (l.pu - h);
+    const std::size_t base = static_cast<std::size_t>(kv + h) * static_cast<std::size_t>(side);
+    for (int k = 0; k < side; ++k, px += 3) {
+      s.T[base + static_cast<std::size_t>(k)] = px[0];
+      s.Tu[base + static_cast<std::size_t>(k)] = px[1];
+      s.Tv[base + static_cast<std::size_t>(k)] = px[2];
+    }
+    float m[kRowMoments];
+    referenceRowMoments(s.T + base, s.Tu + base, s.Tv + base, s.du, side, m);
+    addRowMoments(m, kv + l.ov, n);
+  }
+  n.H[6][6] = n.sTT;
+  n.H[6][7] = n.sT;
+  n.H[7][7] = l.count;
+}
+
+// apart so refineWith() reads as its steps: the flat-patch test's eigenvalue, of the structure tensor seen through A0
+double translationLambdaMin(const cv::Matx22d &A0, const NormalSums &n, double count)
+{
+  // the smallest eigenvalue of the translation block of JᵀJ / N at the guess with unit gain: M S Mᵀ with M = A0⁻ᵀ
+  const cv::Matx22d M = A0.inv().t();
+  const cv::Matx22d S(n.H[0][0] / count, n.H[0][1] / count, n.H[0][1] / count, n.H[1][1] / count);
+  const cv::Matx22d C = M * S * M.t();
+  return 0.5 * (C(0, 0) + C(1, 1)) - std::sqrt(0.25 * (C(0, 0) - C(1, 1)) * (C(0, 0) - C(1, 1)) + C(0, 1) * C(0, 1));
+}
+
+// apart so refineWith() reads as its steps: H0 in full from its upper triangle, for the LDLᵀ factorisation
+Matrix8 symmetric(const NormalSums &n)
+{
+  Matrix8 H0;
+  for (int a = 0; a < 8; ++a) {
+    for (int e = a; e < 8; ++e) {
+      H0(a, e) = n.H[a][e];
+      H0(e, a) = n.H[a][e];
+    }
+  }
+  return H0;
+}
+
+// apart so gaussNewton() reads as its steps: whether every corner of the patch maps into [lo, hiU) × [lo, hiV) at x
+bool cornersInside(const Iterate &x, const Corners &corners, double lo, double hiU, double hiV)
+{
+  for (const auto &d : corners) {
+    if (!inside(x.c.x + x.A(0, 0) * d[0] + x.A(0, 1) * d[1], x.c.y + x.A(1, 0) * d[0] + x.A(1, 1) * d[1], lo, hiU,
+                hiV)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// apart so gaussNewton() reads as its steps: e = Σ J0 r, r = I(c + A d) − g T − b, and the correlation sums, at x
+void residualSums(const float *curData, std::ptrdiff_t curStep, const PatchLayout &l, const PatchSamples &s, Iterate &x,
+                  double e[8])
+{
+  x.sI = 0.0;
+  x.sII = 0.0;
+  x.sIT = 0.0;
+  const auto gf = static_cast<float>(x.g);
+  const auto bf = static_cast<float>(x.bias);
+  // sample positions relative to the integer pixel (ox, oy) near c, in float (|offset| < 4h px: 1e-5 px or better)
+  const double ox = std::floor(x.c.x);
+  const double oy = std::floor(x.c.y);
+  const float *base = curData + (static_cast<std::ptrdiff_t>(oy) - 1) * curStep + (static_cast<std::ptrdiff_t>(ox) - 1);
+  const int h = l.h;
+  for (int kv = -h; kv <= h; ++kv) {
+    const double dv = kv + l.ov;
+    const std::size_t row = static_cast<std::size_t>(kv + h) * static_cast<std::size_t>(l.side);
+    // the row's first sample, then steps of A's first column per sample
+    const auto u0 = static_cast<float>(x.c.x - ox + x.A(0, 0) * (l.ou - h) + x.A(0, 1) * dv);
+    const auto v0 = static_cast<float>(x.c.y - oy + x.A(1, 0) * (l.ou - h) + x.A(1, 1) * dv);
+    const RowSums rs = sampleRow(base, curStep, u0, v0, static_cast<float>(x.A(0, 0)), static_cast<float>(x.A(1, 0)),
+                                 l.side, s.T + row, s.Tu + row, s.Tv + row, s.du, gf, bf);
+    e[0] += rs.tur;
+    e[1] += rs.tvr;
+    e[2] += rs.turDu;
+    e[3] += dv * rs.tur;
+    e[4] += rs.tvrDu;
+    e[5] += dv * rs.tvr;
+    x.sI += rs.i;
+    x.sII += rs.ii;
+    x.sIT += rs.it;
+  }
+}
+
+// apart so gaussNewton() reads as its steps: moves x by δ0 in the current frame; returns the largest corner motion
+double takeStep(const Vector8 &d0, const Corners &corners, Iterate &x)
+{
+  // the current-frame step maps δ0's translation and affine columns by A / g
+  const cv::Matx22d Ag = x.A * (1.0 / x.g);
+  const cv::Vec2d dc = Ag * cv::Vec2d(d0(0), d0(1));
+  const cv::Vec2d dA0 = Ag * cv::Vec2d(d0(2), d0(4)); // column du: (A00, A10)
+  const cv::Vec2d dA1 = Ag * cv::Vec2d(d0(3), d0(5)); // column dv: (A01, A11)
+  x.c.x += dc[0];
+  x.c.y += dc[1];
+  x.A(0, 0) += dA0[0];
+  x.A(1, 0) += dA0[1];
+  x.A(0, 1) += dA1[0];
+  x.A(1, 1) += dA1[1];
+  x.g += d0(6);
+  x.bias += d0(7);
+
+  double step = 0.0;
+  for (const auto &d : corners) {
+    step = std::max(step, std::hypot(dc[0] + dA0[0] * d[0] + dA1[0] * d[1], dc[1] + dA0[1] * d[0] + dA1[1] * d[1]));
+  }
+  return step;
+}
+
+// apart so refineWith() reads as its steps: iterates x; false (out's status set) off the image or on a bad step
+bool gaussNewton(const cv::Mat &current, const PatchLayout &l, const PatchSamples &s, const Ldlt &ldlt,
+                 const NormalSums &n, const RefineOptions &o, const cv::Point2d &c0, Iterate &x, RefinedPatch &out)
+{
+  // the current image's valid region for the 4×4 bicubic taps (x − 1 … x + 2 with x = floor(u)), less a margin for
+  // the float rounding of the sample positions (~1e-5 px), so that no tap can read past the buffer
+  constexpr double kMargin = 1e-3;
+  const double lo = 1.0 + kMargin;
+  const double hiU = current.cols - 2.0 - kMargin;
+  const double hiV = current.rows - 2.0 - kMargin;
+  const int h = l.h;
+  const Corners corners = {{l.ou - h, l.ov - h}, {l.ou + h, l.ov - h}, {l.ou - h, l.ov + h}, {l.ou + h, l.ov + h}};
+
+  const auto *curData = current.ptr<float>(0);
+  const auto curStep = static_cast<std::ptrdiff_t>(current.step1());
+  while (x.it < o.maxIterations) {
+    ++x.it;
+    if (!cornersInside(x, corners, lo, hiU, hiV)) {
+      out.c = x.c;
+      out.A = x.A;
+      out.iterations = x.it;
+      out.status = RefineStatus::OutsideImage;
+      return false;
+    }
+    double e[8] = {};
+    residualSums(curData, curStep, l, s, x, e);
+    // Σ T r and Σ r from the correlation sums
+    e[6] = -(x.sIT - x.g * n.sTT - x.bias * n.sT);
+    e[7] = -(x.sI - x.g * n.sT - x.bias * l.count);
+
+    // reference-frame step δ0 = −H0⁻¹ e
+    const Vector8 d0 = -ldlt.solve(Eigen::Map<const Vector8>(e));
+    if (!d0.allFinite() || !(x.g != 0.0)) {
+      out.status = RefineStatus::FlatPatch;
+      out.iterations = x.it;
+      return false;
+    }
+    if (takeStep(d0, corners, x) < o.convergencePx) {
+      x.converged = true;
+      break;
+    }
+    if (std::hypot(x.c.x - c0.x, x.c.y - c0.y) > 2.0 * o.maxShiftPx) {
+      break; // diverging: no need to iterate further
+    }
+  }
+  return true;
+}
+
+// apart so refineWith() reads as its steps: the predicted std of c along its worst direction, px
+double positionSigmaPx(const Ldlt &ldlt, const Iterate &x, double varI, double zncc, double count)
+{
+  // residual variance σ_r² = var(I)(1 − ZNCC²)/(N − 8) (the part of I that g·T + b does not explain),
+  // Cov(δ0) = σ_r² H0⁻¹, and c moves by A δ0_c / g
+  const double residual = std::max(0.0, varI * (1.0 - zncc * zncc)) / (count - 8.0);
+  const Vector8 cu = ldlt.solve(Vector8::Unit(0));
+  const Vector8 cv = ldlt.solve(Vector8::Unit(1));
+  const cv::Matx22d Ci(cu(0), cv(0), cu(1), cv(1));
+  const cv::Matx22d C = x.A * Ci * x.A.t() * (residual / (x.g * x.g));
+  const double lambdaMax =
+      0.5 * (C(0, 0) + C(1, 1)) + std::sqrt(0.25 * (C(0, 0) - C(1, 1)) * (C(0, 0) - C(1, 1)) + C(0, 1) * C(0, 1));
+  return std::sqrt(std::max(0.0, lambdaMax));
+}
+
+// apart so refineWith() reads as its steps: the acceptance checks after the loop, in the order the class documents
+RefineStatus verdict(const RefineOptions &o, const cv::Point2d &c0, double det0, const Iterate &x,
+                     const RefinedPatch &out)
+{
+  const double det = x.A(0, 0) * x.A(1, 1) - x.A(0, 1) * x.A(1, 0);
+  if (std::hypot(x.c.x - c0.x, x.c.y - c0.y) > o.maxShiftPx) {
+    return RefineStatus::ShiftTooLarge;
+  }
+  if (!x.converged) {
+    return RefineStatus::NoConvergence;
+  }
+  if (!(det > 0.0) || std::abs(std::sqrt(det / det0) - 1.0) > o.maxScaleChange) {
+    return RefineStatus::ScaleChangeTooLarge;
+  }
+  if (!(out.zncc >= o.minCorrelation)) {
+    return RefineStatus::LowCorrelation; // before the gain: g has the sign of the correlation
+  }
+  if (!(x.g > 0.0)) {
+    return RefineStatus::NonPositiveGain;
+  }
+  if (!(out.positionSigmaPx <= o.maxPositionSigmaPx)) {
+    return RefineStatus::Uncertain;
+  }
+  return RefineStatus::Refined;
 }
 
 } // namespace
@@ -430,10 +761,6 @@ void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vect
 bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out) const
 {
   const RefineOptions &o = m_options;
-  const int h = o.halfSizePx;
-  const int side = 2 * h + 1;
-  const double count = static_cast<double>(side * side);
-
   out = RefinedPatch();
   out.c = guess.c;
   out.A = guess.A;
@@ -447,249 +774,45 @@ bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const Pat
 
   // the reference pixels p = round(x_r) + k, k ∈ {−h…h}², read without interpolation (their five-tap derivatives
   // need two more pixels on each side), at the offsets d = p − x_r (|d| ≤ h + 0.5 per axis)
-  if (!std::isfinite(xr.x) || !std::isfinite(xr.y)) {
+  PatchLayout layout;
+  if (!layOut(xr, o.halfSizePx, m_reference, layout, scratch.du.data())) {
     out.status = RefineStatus::OutsideImage;
     return false;
   }
-  const long pu = std::lround(xr.x);
-  const long pv = std::lround(xr.y);
-  if (pu - h < 2 || pv - h < 2 || pu + h > m_reference.cols - 3 || pv + h > m_reference.rows - 3) {
-    out.status = RefineStatus::OutsideImage;
+  const PatchSamples samples{scratch.T.data(), scratch.Tu.data(), scratch.Tv.data(), scratch.du.data()};
+
+  // H0 = Σ J0 J0ᵀ with J0 = [Tu, Tv, Tu·du, Tu·dv, Tv·du, Tv·dv, −T, −1], once per patch
+  NormalSums sums;
+  loadReference(m_reference, layout, samples, sums);
+  const double count = layout.count;
+  const double varT = sums.sTT - sums.sT * sums.sT / count;
+  // flat patch: the translation block of JᵀJ / N; std(T) < 0.5 grey level also makes g and b inseparable
+  if (!(translationLambdaMin(A0, sums, count) >= o.minGradient * o.minGradient) || !(varT > 0.25 * count)) {
+    out.status = RefineStatus::FlatPatch;
     return false;
   }
-  const double ou = static_cast<double>(pu) - xr.x;
-  const double ov = static_cast<double>(pv) - xr.y;
-  for (int ku = -h; ku <= h; ++ku) {
-    scratch.du[static_cast<std::size_t>(ku + h)] = static_cast<float>(ku + ou);
-  }
-
-  // H0 = Σ J0 J0ᵀ with J0 = [Tu, Tv, Tu·du, Tu·dv, Tv·du, Tv·dv, −T, −1], once per patch; dv is constant along a
-  // row, so each row sums products with 1, du, du² and the row's dv is applied to the sums
-  double H[8][8] = {};
-  double sT = 0.0;
-  double sTT = 0.0;
-  for (int kv = -h; kv <= h; ++kv) {
-    const float *px = m_reference.ptr<float>(static_cast<int>(pv) + kv) + 3 * (pu - h);
-    const std::size_t base = static_cast<std::size_t>(kv + h) * static_cast<std::size_t>(side);
-    for (int k = 0; k < side; ++k, px += 3) {
-      scratch.T[base + static_cast<std::size_t>(k)] = px[0];
-      scratch.Tu[base + static_cast<std::size_t>(k)] = px[1];
-      scratch.Tv[base + static_cast<std::size_t>(k)] = px[2];
-    }
-    float m[kRowMoments];
-    referenceRowMoments(&scratch.T[base], &scratch.Tu[base], &scratch.Tv[base], scratch.du.data(), side, m);
-    const float uu0 = m[0], uu1 = m[1], uu2 = m[2], uv0 = m[3], uv1 = m[4], uv2 = m[5], vv0 = m[6], vv1 = m[7],
-                vv2 = m[8], ut0 = m[9], ut1 = m[10], vt0 = m[11], vt1 = m[12], u0 = m[13], u1 = m[14], v0 = m[15],
-                v1 = m[16], tt = m[17], t0 = m[18];
-    const double dv = kv + ov;
-    const double dv2 = dv * dv;
-    H[0][0] += uu0;
-    H[0][1] += uv0;
-    H[1][1] += vv0;
-    H[0][2] += uu1;
-    H[0][3] += dv * uu0;
-    H[0][4] += uv1;
-    H[0][5] += dv * uv0;
-    H[1][2] += uv1;
-    H[1][3] += dv * uv0;
-    H[1][4] += vv1;
-    H[1][5] += dv * vv0;
-    H[2][2] += uu2;
-    H[2][3] += dv * uu1;
-    H[2][4] += uv2;
-    H[2][5] += dv * uv1;
-    H[3][3] += dv2 * uu0;
-    H[3][4] += dv * uv1;
-    H[3][5] += dv2 * uv0;
-    H[4][4] += vv2;
-    H[4][5] += dv * vv1;
-    H[5][5] += dv2 * vv0;
-    H[0][6] -= ut0;
-    H[1][6] -= vt0;
-    H[2][6] -= ut1;
-    H[3][6] -= dv * ut0;
-    H[4][6] -= vt1;
-    H[5][6] -= dv * vt0;
-    H[0][7] -= u0;
-    H[1][7] -= v0;
-    H[2][7] -= u1;
-    H[3][7] -= dv * u0;
-    H[4][7] -= v1;
-    H[5][7] -= dv * v0;
-    sTT += tt;
-    sT += t0;
-  }
-  H[6][6] = sTT;
-  H[6][7] = sT;
-  H[7][7] = count;
-  const double varT = sTT - sT * sT / count;
-
-  // flat patch: the smallest eigenvalue of the translation block of JᵀJ / N at the guess with unit gain, i.e. the
-  // reference structure tensor seen through A0: M S Mᵀ with M = A0⁻ᵀ
-  {
-    const cv::Matx22d M = A0.inv().t();
-    const cv::Matx22d S(H[0][0] / count, H[0][1] / count, H[0][1] / count, H[1][1] / count);
-    const cv::Matx22d C = M * S * M.t();
-    const double lambdaMin =
-        0.5 * (C(0, 0) + C(1, 1)) - std::sqrt(0.25 * (C(0, 0) - C(1, 1)) * (C(0, 0) - C(1, 1)) + C(0, 1) * C(0, 1));
-    if (!(lambdaMin >= o.minGradient * o.minGradient) || !(varT > 0.25 * count)) {
-      out.status = RefineStatus::FlatPatch; // std(T) < 0.5 grey level also makes g and b inseparable
-      return false;
-    }
-  }
-  Eigen::Matrix<double, 8, 8> H0;
-  for (int a = 0; a < 8; ++a) {
-    for (int e = a; e < 8; ++e) {
-      H0(a, e) = H[a][e];
-      H0(e, a) = H[a][e];
-    }
-  }
-  const Eigen::LDLT<Eigen::Matrix<double, 8, 8>> ldlt(H0);
-  const Eigen::Matrix<double, 8, 1> D = ldlt.vectorD();
+  const Ldlt ldlt(symmetric(sums));
+  const Vector8 D = ldlt.vectorD();
   if (ldlt.info() != Eigen::Success || !(D.minCoeff() > 1e-12 * D.maxCoeff())) {
     out.status = RefineStatus::FlatPatch;
     return false;
   }
 
-  // the current image's valid region for the 4×4 bicubic taps (x − 1 … x + 2 with x = floor(u)), less a margin for
-  // the float rounding of the sample positions (~1e-5 px), so that no tap can read past the buffer
-  constexpr double kMargin = 1e-3;
-  const double lo = 1.0 + kMargin;
-  const double hiU = m_current.cols - 2.0 - kMargin;
-  const double hiV = m_current.rows - 2.0 - kMargin;
-  const double corners[4][2] = {{ou - h, ov - h}, {ou + h, ov - h}, {ou - h, ov + h}, {ou + h, ov + h}};
-
-  const auto *curData = m_current.ptr<float>(0);
-  const auto curStep = static_cast<std::ptrdiff_t>(m_current.step1());
-  cv::Point2d c = guess.c;
-  cv::Matx22d A = A0;
-  double g = 1.0;
-  double bias = 0.0;
-  double sI = 0.0;
-  double sII = 0.0;
-  double sIT = 0.0;
-  bool converged = false;
-  int it = 0;
-  while (it < o.maxIterations) {
-    ++it;
-    for (const auto &d : corners) {
-      if (!inside(c.x + A(0, 0) * d[0] + A(0, 1) * d[1], c.y + A(1, 0) * d[0] + A(1, 1) * d[1], lo, hiU, hiV)) {
-        out.c = c;
-        out.A = A;
-        out.iterations = it;
-        out.status = RefineStatus::OutsideImage;
-        return false;
-      }
-    }
-    // e = Σ J0 r with r = I(c + A d) − g T − b (rows as above), and the sums of the correlation
-    double e[8] = {};
-    sI = 0.0;
-    sII = 0.0;
-    sIT = 0.0;
-    const auto gf = static_cast<float>(g);
-    const auto bf = static_cast<float>(bias);
-    // sample positions relative to the integer pixel (ox, oy) near c, in float (|offset| < 4h px: 1e-5 px or better)
-    const double ox = std::floor(c.x);
-    const double oy = std::floor(c.y);
-    const float *base =
-        curData + (static_cast<std::ptrdiff_t>(oy) - 1) * curStep + (static_cast<std::ptrdiff_t>(ox) - 1);
-    for (int kv = -h; kv <= h; ++kv) {
-      const double dv = kv + ov;
-      const std::size_t row = static_cast<std::size_t>(kv + h) * static_cast<std::size_t>(side);
-      // the row's first sample, then steps of A's first column per sample
-      const auto u0 = static_cast<float>(c.x - ox + A(0, 0) * (ou - h) + A(0, 1) * dv);
-      const auto v0 = static_cast<float>(c.y - oy + A(1, 0) * (ou - h) + A(1, 1) * dv);
-      const RowSums rs =
-          sampleRow(base, curStep, u0, v0, static_cast<float>(A(0, 0)), static_cast<float>(A(1, 0)), side,
-                    &scratch.T[row], &scratch.Tu[row], &scratch.Tv[row], scratch.du.data(), gf, bf);
-      e[0] += rs.tur;
-      e[1] += rs.tvr;
-      e[2] += rs.turDu;
-      e[3] += dv * rs.tur;
-      e[4] += rs.tvrDu;
-      e[5] += dv * rs.tvr;
-      sI += rs.i;
-      sII += rs.ii;
-      sIT += rs.it;
-    }
-    // Σ T r and Σ r from the correlation sums
-    e[6] = -(sIT - g * sTT - bias * sT);
-    e[7] = -(sI - g * sT - bias * count);
-
-    // reference-frame step δ0 = −H0⁻¹ e; the current-frame step maps its translation and affine columns by A / g
-    const Eigen::Matrix<double, 8, 1> d0 = -ldlt.solve(Eigen::Map<const Eigen::Matrix<double, 8, 1>>(e));
-    if (!d0.allFinite() || !(g != 0.0)) {
-      out.status = RefineStatus::FlatPatch;
-      out.iterations = it;
-      return false;
-    }
-    const cv::Matx22d Ag = A * (1.0 / g);
-    const cv::Vec2d dc = Ag * cv::Vec2d(d0(0), d0(1));
-    const cv::Vec2d dA0 = Ag * cv::Vec2d(d0(2), d0(4)); // column du: (A00, A10)
-    const cv::Vec2d dA1 = Ag * cv::Vec2d(d0(3), d0(5)); // column dv: (A01, A11)
-    c.x += dc[0];
-    c.y += dc[1];
-    A(0, 0) += dA0[0];
-    A(1, 0) += dA0[1];
-    A(0, 1) += dA1[0];
-    A(1, 1) += dA1[1];
-    g += d0(6);
-    bias += d0(7);
-
-    double step = 0.0;
-    for (const auto &d : corners) {
-      step = std::max(step, std::hypot(dc[0] + dA0[0] * d[0] + dA1[0] * d[1], dc[1] + dA0[1] * d[0] + dA1[1] * d[1]));
-    }
-    if (step < o.convergencePx) {
-      converged = true;
-      break;
-    }
-    if (std::hypot(c.x - guess.c.x, c.y - guess.c.y) > 2.0 * o.maxShiftPx) {
-      break; // diverging: no need to iterate further
-    }
+  Iterate x;
+  x.c = guess.c;
+  x.A = A0;
+  if (!gaussNewton(m_current, layout, samples, ldlt, sums, o, guess.c, x, out)) {
+    return false;
   }
-
-  out.c = c;
-  out.A = A;
-  out.gain = g;
-  out.bias = bias;
-  out.iterations = it;
-  const double varI = sII - sI * sI / count;
-  out.zncc = varI > 0.0 ? (sIT - sI * sT / count) / std::sqrt(varI * varT) : 0.0;
-  // predicted position uncertainty: residual variance σ_r² = var(I)(1 − ZNCC²)/(N − 8) (the part of I that g·T + b
-  // does not explain), Cov(δ0) = σ_r² H0⁻¹, and c moves by A δ0_c / g
-  {
-    const double residual = std::max(0.0, varI * (1.0 - out.zncc * out.zncc)) / (count - 8.0);
-    const Eigen::Matrix<double, 8, 1> cu = ldlt.solve(Eigen::Matrix<double, 8, 1>::Unit(0));
-    const Eigen::Matrix<double, 8, 1> cv = ldlt.solve(Eigen::Matrix<double, 8, 1>::Unit(1));
-    const cv::Matx22d Ci(cu(0), cv(0), cu(1), cv(1));
-    const cv::Matx22d C = A * Ci * A.t() * (residual / (g * g));
-    const double lambdaMax =
-        0.5 * (C(0, 0) + C(1, 1)) + std::sqrt(0.25 * (C(0, 0) - C(1, 1)) * (C(0, 0) - C(1, 1)) + C(0, 1) * C(0, 1));
-    out.positionSigmaPx = std::sqrt(std::max(0.0, lambdaMax));
-  }
-  const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-  if (std::hypot(c.x - guess.c.x, c.y - guess.c.y) > o.maxShiftPx) {
-    out.status = RefineStatus::ShiftTooLarge;
-  }
-  else if (!converged) {
-    out.status = RefineStatus::NoConvergence;
-  }
-  else if (!(det > 0.0) || std::abs(std::sqrt(det / det0) - 1.0) > o.maxScaleChange) {
-    out.status = RefineStatus::ScaleChangeTooLarge;
-  }
-  else if (!(out.zncc >= o.minCorrelation)) {
-    out.status = RefineStatus::LowCorrelation; // before the gain: g has the sign of the correlation
-  }
-  else if (!(g > 0.0)) {
-    out.status = RefineStatus::NonPositiveGain;
-  }
-  else if (!(out.positionSigmaPx <= o.maxPositionSigmaPx)) {
-    out.status = RefineStatus::Uncertain;
-  }
-  else {
-    out.status = RefineStatus::Refined;
-  }
+  out.c = x.c;
+  out.A = x.A;
+  out.gain = x.g;
+  out.bias = x.bias;
+  out.iterations = x.it;
+  const double varI = x.sII - x.sI * x.sI / count;
+  out.zncc = varI > 0.0 ? (x.sIT - x.sI * sums.sT / count) / std::sqrt(varI * varT) : 0.0;
+  out.positionSigmaPx = positionSigmaPx(ldlt, x, varI, out.zncc, count);
+  out.status = verdict(o, guess.c, det0, x, out);
   return out.status == RefineStatus::Refined;
 }
 

@@ -99,6 +99,10 @@ struct SiftMatcher::Impl
 
   //! Shared body of the match() overloads; \p conversionMs is the time already spent converting the input.
   void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out);
+  //! Extraction, then tracked or full matching; a TooFewCorrespondences throw also resets the tracking state.
+  void extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart);
+  //! The correspondences of m_matches into m_corrBuffer, at the refined positions when \p refined.
+  void fillCorrespondences(bool refined);
   //! Guided matching + verification + the acceptance checks; true when the frame counts as tracked.
   bool tryTracked(const cv::Size &imageSize);
   //! Full matching + verification; throws TooFewCorrespondences when too few survive.
@@ -332,6 +336,20 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
   m_stats = MatchStats();
   m_stats.referenceKeypoints = ref.size();
 
+  extractAndMatch(gray, conversionMs, tStart);
+  commitTracking(gray.size());
+  const bool refined = m_matchOptions.refine.enabled && refineMatches(gray);
+
+  // fill a member buffer, then swap: the caller's vector is untouched if a conversion throws, and the two
+  // allocations alternate between calls instead of a new one per call
+  fillCorrespondences(refined);
+  out.swap(m_corrBuffer);
+  m_stats.totalMs = conversionMs + msBetween(tStart, Clock::now());
+}
+
+// apart so matchGray() reads as its steps: the stages after which a TooFewCorrespondences throw resets tracking
+void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart)
+{
   try {
     m_extractor.extract(gray, m_curKeypoints, m_curDescriptors);
     m_stats.extractMs = conversionMs + msBetween(tStart, Clock::now());
@@ -359,12 +377,12 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
     }
     throw;
   }
-  commitTracking(gray.size());
-  const bool refined = m_matchOptions.refine.enabled && refineMatches(gray);
+}
 
-  // fill a member buffer, then swap: the caller's vector is untouched if a conversion throws, and the two
-  // allocations alternate between calls instead of a new one per call
-  const std::vector<SiftPoint> &desired = ref.points();
+// apart so matchGray() reads as its steps: the refined and the detected positions are converted differently
+void SiftMatcher::Impl::fillCorrespondences(bool refined)
+{
+  const std::vector<SiftPoint> &desired = m_reference->points();
   m_corrBuffer.clear();
   if (refined) {
     for (std::size_t k = 0; k < m_matches.size(); ++k) {
@@ -378,8 +396,6 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
                                             desired[static_cast<std::size_t>(ir)]});
     }
   }
-  out.swap(m_corrBuffer);
-  m_stats.totalMs = conversionMs + msBetween(tStart, Clock::now());
 }
 
 // constant image velocity when the last two frames were verified, else the last model
