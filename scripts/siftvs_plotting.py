@@ -197,11 +197,16 @@ def load_run(run_dir, name=None):
     }
 
 
-def parse_initial(text):
-    """Parses a config 'initial' string "tx ty tz rx ry rz" into a tuple of floats, or None."""
+def parse_initial(value):
+    """Parses a config 'initial' into a tuple of six floats (tx ty tz mm, rx ry rz deg), or None.
+
+    summary.json writes a list [tx, ty, tz, rx, ry, rz]; runs logged before that wrote the string
+    "tx ty tz rx ry rz", which is read too.
+    """
+    items = value if isinstance(value, (list, tuple)) else str(value).split()
     try:
-        values = tuple(float(v) for v in str(text).split())
-    except ValueError:
+        values = tuple(float(v) for v in items)
+    except (TypeError, ValueError):
         return None
     return values if len(values) == 6 else None
 

@@ -21,55 +21,24 @@ std::vector<std::string> methodNames(const BenchmarkConfig &config)
 // what decides the results
 nlohmann::json protocolJson(const BenchmarkConfig &c)
 {
-  const experiments::SimulatedServoSpec &s = c.servo;
-  const sim::Displacement &r = s.reference;
-  return {
-      {"scene", s.scene.scene},
-      {"camera", s.scene.camera},
-      {"perturbations", experiments::perturbationsJson(s.perturbations)},
-      {"texture", s.scene.texture},
-      {"width", s.scene.render.width},
-      {"height", s.scene.render.height},
-      {"render_quality", s.scene.render.quality},
-      {"reference", {r.dx_mm, r.dy_mm, r.dz_mm, r.rx_deg, r.ry_deg, r.rz_deg}},
-      {"sift",
-       {{"octave_layers", s.sift.octaveLayers}, {"max_features", s.sift.maxFeatures}, {"downscale", s.sift.downscale}}},
-      {"min_matches", s.match.minMatches},
-      {"geometry", perception::toString(s.match.geometry)},
-      {"full_matcher", perception::toString(s.match.fullMatcher)},
-      {"estimator", perception::toString(s.match.estimator)},
-      {"tracking", s.match.tracking.enabled},
-      {"refine", s.match.refine.enabled},
-      {"methods", methodNames(c)},
-      {"dof", c.controller.dof},
-      {"gain", c.controller.gain},
-      {"feature_gains", c.controller.featureGains},
-      {"depth", nameOf(c.controller.depth)},
-      {"robust", c.controller.robust},
-      {"depth_feature", nameOf(c.controller.depthFeature)},
-      {"max_linear_m_s", c.controller.maxLinear},
-      {"max_angular_rad_s", c.controller.maxAngular},
-      {"max_iterations", c.loop.maxIterations},
-      {"period_s", c.loop.period},
-      {"settle_mm", 1e3 * c.loop.settle.translation},
-      {"settle_deg", c.loop.settle.rotation * 180.0 / M_PI},
-      {"settle_window", c.loop.settle.iterations},
-      {"settle_spread", c.loop.settle.spread},
-      {"observer", nameOf(c.observer)},
-      {"ideal_keypoints", c.idealKeypoints},
-      {"starts", c.startsFile.empty() ? c.starts : 0},
-      {"starts_file", c.startsFile},
-      {"seed", c.seed},
-      {"sampler", toString(c.sampler)},
-      {"translation_mm", c.ranges.translationMm},
-      {"tilt_deg", c.ranges.tiltDeg},
-      {"roll_deg", c.sampler == Sampler::LookAt ? c.lookAt.rollDeg : c.ranges.rollDeg},
-      {"look_at",
-       {{"box_m", {c.lookAt.boxXM, c.lookAt.boxYM, c.lookAt.boxZM}},
-        {"circles", c.lookAt.circles},
-        {"circle_step_m", c.lookAt.circleStepM}}},
-      {"max_redraws", c.maxRedraws},
-      {"shard", std::to_string(c.shardIndex) + "/" + std::to_string(c.shardCount)}};
+  nlohmann::json protocol = experiments::settingsJson(c.servo, c.controller, c.loop);
+  protocol.update({{"methods", methodNames(c)},
+                   {"observer", nameOf(c.observer)},
+                   {"ideal_keypoints", c.idealKeypoints},
+                   {"starts", c.startsFile.empty() ? c.starts : 0},
+                   {"starts_file", c.startsFile},
+                   {"seed", c.seed},
+                   {"sampler", nameOf(c.sampler)},
+                   {"translation_mm", c.ranges.translationMm},
+                   {"tilt_deg", c.ranges.tiltDeg},
+                   {"roll_deg", c.sampler == Sampler::LookAt ? c.lookAt.rollDeg : c.ranges.rollDeg},
+                   {"look_at",
+                    {{"box_m", {c.lookAt.boxXM, c.lookAt.boxYM, c.lookAt.boxZM}},
+                     {"circles", c.lookAt.circles},
+                     {"circle_step_m", c.lookAt.circleStepM}}},
+                   {"max_redraws", c.maxRedraws},
+                   {"shard", std::to_string(c.shardIndex) + "/" + std::to_string(c.shardCount)}});
+  return protocol;
 }
 
 

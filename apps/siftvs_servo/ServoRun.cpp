@@ -16,52 +16,21 @@ namespace siftvs::servo
 namespace
 {
 
-// "dx dy dz rx ry rz" of a displacement
-std::string text(const sim::Displacement &d)
-{
-  return std::to_string(d.dx_mm) + " " + std::to_string(d.dy_mm) + " " + std::to_string(d.dz_mm) + " " +
-         std::to_string(d.rx_deg) + " " + std::to_string(d.ry_deg) + " " + std::to_string(d.rz_deg);
-}
-
-
-// the settings echoed into summary.json (keys read by scripts/siftvs_plotting.py)
+// the settings echoed into summary.json: the programs' shared layout, then this run's own keys (read by
+// scripts/siftvs_plotting.py)
 nlohmann::json configJson(const RunConfig &c, double Zstar)
 {
   const control::Method &m = c.controller.method;
   const std::string method = m.name();
-  return {{"scene", c.servo.scene.scene},
-          {"camera", c.servo.scene.camera},
-          {"perturbations", experiments::perturbationsJson(c.servo.perturbations)},
-          {"reference", text(c.servo.reference)},
-          {"initial", text(c.initial)},
-          {"dof", c.controller.dof},
-          {"method", method},
-          {"scheme", method.substr(0, method.find(':'))},
-          {"controller", m.oneToOne ? "one-to-one" : "full"},
-          {"gain", c.controller.gain},
-          {"feature_gains", c.controller.featureGains},
-          {"depth", nameOf(c.controller.depth)},
-          {"robust", c.controller.robust},
-          {"depth_feature", nameOf(c.controller.depthFeature)},
-          {"period_s", c.loop.period},
-          {"max_iterations", c.loop.maxIterations},
-          {"settle_mm", 1e3 * c.loop.settle.translation},
-          {"settle_deg", c.loop.settle.rotation * 180.0 / M_PI},
-          {"desired_depth_m", Zstar},
-          {"width", c.servo.scene.render.width},
-          {"height", c.servo.scene.render.height},
-          {"seed", c.seed},
-          {"texture", c.servo.scene.texture},
-          {"sift",
-           {{"octave_layers", c.servo.sift.octaveLayers},
-            {"max_features", c.servo.sift.maxFeatures},
-            {"downscale", c.servo.sift.downscale}}},
-          {"matching",
-           {{"geometry", perception::toString(c.servo.match.geometry)},
-            {"full_matcher", perception::toString(c.servo.match.fullMatcher)},
-            {"estimator", perception::toString(c.servo.match.estimator)},
-            {"tracking", c.servo.match.tracking.enabled},
-            {"refine", c.servo.match.refine.enabled}}}};
+  const sim::Displacement &i = c.initial;
+  nlohmann::json config = experiments::settingsJson(c.servo, c.controller, c.loop);
+  config.update({{"initial", {i.dx_mm, i.dy_mm, i.dz_mm, i.rx_deg, i.ry_deg, i.rz_deg}},
+                 {"method", method},
+                 {"scheme", method.substr(0, method.find(':'))},
+                 {"controller", m.oneToOne ? "one-to-one" : "full"},
+                 {"desired_depth_m", Zstar},
+                 {"seed", c.seed}});
+  return config;
 }
 
 } // namespace

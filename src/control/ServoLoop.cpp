@@ -121,9 +121,9 @@ ServoLoop::ServoLoop(Observer &observer, TwistController &controller, Robot &rob
   if (options.maxIterations < 0 || !(options.period > 0.0) || !std::isfinite(options.period)) {
     throw Exception(Exception::Code::InvalidArgument, "ServoLoop: maxIterations must be >= 0 and the period > 0 s");
   }
-  if (!(options.maxLinear > 0.0) || !std::isfinite(options.maxLinear) || !(options.maxAngular > 0.0) ||
-      !std::isfinite(options.maxAngular)) {
-    throw Exception(Exception::Code::InvalidArgument, "ServoLoop: the twist limits must be finite and > 0");
+  if (!(options.safetyMaxLinear > 0.0) || !std::isfinite(options.safetyMaxLinear) ||
+      !(options.safetyMaxAngular > 0.0) || !std::isfinite(options.safetyMaxAngular)) {
+    throw Exception(Exception::Code::InvalidArgument, "ServoLoop: the safety twist limits must be finite and > 0");
   }
   const SettleCriterion &s = options.settle;
   if (s.iterations < 0 || s.iterations > SettleCriterion::kMaxWindow || !(s.translation >= 0.0) ||
@@ -197,7 +197,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   for (unsigned int i = 0; i < 6; ++i) {
     m_twist[i] = (*twist)[i];
   }
-  saturateTwist(m_twist, m_options.maxLinear, m_options.maxAngular); // a no-op within the limits
+  saturateTwist(m_twist, m_options.safetyMaxLinear, m_options.safetyMaxAngular); // a no-op within the limits
   const vpColVector &v = m_twist;
   const ControllerTimings timings = m_controller.lastTimings();
   record.times.features = timings.features;

@@ -42,6 +42,49 @@ nlohmann::json perturbationsJson(const Perturbations &p)
 }
 
 
+// one layout for the settings of siftvs_servo and siftvs_benchmark
+nlohmann::json settingsJson(const SimulatedServoSpec &servo, const control::ControllerConfig &controller,
+                            const control::LoopOptions &loop)
+{
+  const sim::Displacement &r = servo.reference;
+  const perception::MatchOptions &match = servo.match;
+  return {{"scene", servo.scene.scene},
+          {"camera", servo.scene.camera},
+          {"texture", servo.scene.texture},
+          {"width", servo.scene.render.width},
+          {"height", servo.scene.render.height},
+          {"render_quality", servo.scene.render.quality},
+          {"perturbations", perturbationsJson(servo.perturbations)},
+          {"reference", {r.dx_mm, r.dy_mm, r.dz_mm, r.rx_deg, r.ry_deg, r.rz_deg}},
+          {"sift",
+           {{"octave_layers", servo.sift.octaveLayers},
+            {"max_features", servo.sift.maxFeatures},
+            {"downscale", servo.sift.downscale}}},
+          {"min_matches", match.minMatches},
+          {"geometry", nameOf(match.geometry)},
+          {"full_matcher", nameOf(match.fullMatcher)},
+          {"estimator", nameOf(match.estimator)},
+          {"tracking", match.tracking.enabled},
+          {"refine", match.refine.enabled},
+          {"dof", controller.dof},
+          {"gain", controller.gain},
+          {"feature_gains", controller.featureGains},
+          {"depth", nameOf(controller.depth)},
+          {"robust", controller.robust},
+          {"depth_feature", nameOf(controller.depthFeature)},
+          {"max_linear_m_s", controller.maxLinear},
+          {"max_angular_rad_s", controller.maxAngular},
+          {"max_iterations", loop.maxIterations},
+          {"period_s", loop.period},
+          {"settle_mm", 1e3 * loop.settle.translation},
+          {"settle_deg", loop.settle.rotation * kRadToDeg},
+          {"settle_window", loop.settle.iterations},
+          {"settle_spread", loop.settle.spread},
+          {"safety_max_linear_m_s", loop.safetyMaxLinear},
+          {"safety_max_angular_rad_s", loop.safetyMaxAngular}};
+}
+
+
 // the score in the units of the logs (mm, deg, ms)
 nlohmann::json scoreJson(const control::RunScore &s)
 {

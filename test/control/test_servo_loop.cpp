@@ -275,10 +275,10 @@ TEST(ServoLoop, ATooFastTwistIsScaledDownWithItsDirectionKept)
   runLoop(p, options);
   ASSERT_EQ(p.robot.applied.size(), 1u);
   const vpColVector &v = p.robot.applied.front();
-  EXPECT_NEAR(v[0], options.maxLinear, 1e-12);
-  EXPECT_NEAR(v[5], options.maxLinear / 3.0, 1e-12);                          // the same factor on every axis
-  EXPECT_NEAR(p.recorder.records.front().twist[0], options.maxLinear, 1e-12); // recorded as applied
-  Parts q;                                                                    // within the limits: untouched
+  EXPECT_NEAR(v[0], options.safetyMaxLinear, 1e-12);
+  EXPECT_NEAR(v[5], options.safetyMaxLinear / 3.0, 1e-12);                          // the same factor on every axis
+  EXPECT_NEAR(p.recorder.records.front().twist[0], options.safetyMaxLinear, 1e-12); // recorded as applied
+  Parts q;                                                                          // within the limits: untouched
   runLoop(q, options);
   EXPECT_DOUBLE_EQ(q.robot.applied.front()[0], 0.01);
 }
@@ -361,10 +361,10 @@ TEST(ServoLoop, RejectsBadOptions)
   options.maxIterations = -1;
   EXPECT_THROW(ServoLoop(p.observer, p.controller, p.robot, options), Exception);
   options.maxIterations = 10;
-  options.maxAngular = std::numeric_limits<double>::infinity();
+  options.safetyMaxAngular = std::numeric_limits<double>::infinity();
   EXPECT_THROW(ServoLoop(p.observer, p.controller, p.robot, options), Exception);
-  options.maxAngular = 1.0;
-  options.maxLinear = 0.0;
+  options.safetyMaxAngular = 1.0;
+  options.safetyMaxLinear = 0.0;
   EXPECT_THROW(ServoLoop(p.observer, p.controller, p.robot, options), Exception);
 }
 

@@ -54,5 +54,40 @@ TEST(RunSummary, ScoreInTheUnitsOfTheLogs)
   EXPECT_EQ(j["feature_names"].size(), 4u);
 }
 
+// the settings both programs log: non-default values come out in the logs' units, and every enum as the
+// name its parser takes back
+TEST(RunSummary, SettingsInOneLayoutThatParsesBack)
+{
+  SimulatedServoSpec servo;
+  servo.scene.scene = "poster";
+  servo.reference = {1.0, -2.0, 3.0, 4.0, -5.0, 6.0};
+  servo.match.minMatches = 9;
+  servo.match.fullMatcher = perception::FullMatcher::KdTree;
+  servo.match.estimator = perception::Estimator::UsacDefault;
+  control::ControllerConfig controller;
+  controller.dof = 6;
+  controller.depthFeature = ScaleMode::Mean;
+  controller.depth = DepthMode::ScaleRatio;
+  control::LoopOptions loop;
+  loop.settle.rotation = M_PI / 1800;
+  loop.safetyMaxLinear = 0.3;
+  const nlohmann::json j = settingsJson(servo, controller, loop);
+  EXPECT_EQ(j["scene"].get<std::string>(), "poster");
+  ASSERT_EQ(j["reference"].size(), 6u);
+  EXPECT_DOUBLE_EQ(j["reference"][1].get<double>(), -2.0);
+  EXPECT_DOUBLE_EQ(j["reference"][4].get<double>(), -5.0);
+  EXPECT_EQ(j["min_matches"].get<int>(), 9);
+  EXPECT_EQ(j["dof"].get<int>(), 6);
+  EXPECT_NEAR(j["settle_deg"].get<double>(), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(j["safety_max_linear_m_s"].get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(j["max_linear_m_s"].get<double>(), controller.maxLinear);
+  EXPECT_EQ(parseName<perception::FullMatcher>(j["full_matcher"].get<std::string>()), perception::FullMatcher::KdTree);
+  EXPECT_EQ(parseName<perception::Estimator>(j["estimator"].get<std::string>()), perception::Estimator::UsacDefault);
+  EXPECT_EQ(parseName<perception::Geometry>(j["geometry"].get<std::string>()), servo.match.geometry);
+  EXPECT_EQ(parseName<ScaleMode>(j["depth_feature"].get<std::string>()), ScaleMode::Mean);
+  EXPECT_EQ(parseName<DepthMode>(j["depth"].get<std::string>()), DepthMode::ScaleRatio);
+  EXPECT_FALSE(j.contains("method")); // each program adds its own
+}
+
 } // namespace
 } // namespace siftvs::experiments

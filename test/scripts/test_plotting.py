@@ -190,6 +190,13 @@ def run_script(*args):
 class PlottingTest(unittest.TestCase):
     """End-to-end and unit tests on one set of fixtures, written once."""
 
+    def test_parse_initial_reads_the_list_and_the_older_string(self):
+        self.assertEqual(sp.parse_initial([20, 0, 40, 0, 0, 25]), (20.0, 0.0, 40.0, 0.0, 0.0, 25.0))
+        self.assertEqual(sp.parse_initial("20 0 40 0 0 25"), (20.0, 0.0, 40.0, 0.0, 0.0, 25.0))
+        self.assertIsNone(sp.parse_initial([1, 2, 3]))
+        self.assertIsNone(sp.parse_initial("1 2 x 4 5 6"))
+        self.assertIsNone(sp.parse_initial(None))
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory(prefix="siftvs_plotting_")

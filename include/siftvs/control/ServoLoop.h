@@ -47,11 +47,15 @@ struct SettleCriterion
 //! Settings of a run.
 struct LoopOptions
 {
-  int maxIterations = 150;                      //!< twists applied at most
-  double period = 0.04;                         //!< control period, s: the robot holds each twist this long
-  double maxLinear = 0.5;                       //!< m/s: a faster twist is scaled down, its direction kept
-  double maxAngular = 2.0;                      //!< rad/s: likewise (the built-in controllers stay below both)
-  SettleCriterion settle;                       //!< when the servo is done
+  int maxIterations = 150; //!< twists applied at most
+  double period = 0.04;    //!< control period, s: the robot holds each twist this long
+  /*!
+    Safety net, m/s: a faster twist (from a user's controller; the built-in ones limit themselves to
+    ControllerConfig::maxLinear, 0.2 m/s) is scaled down, its direction kept.
+  */
+  double safetyMaxLinear = 0.5;
+  double safetyMaxAngular = 2.0; //!< safety net, rad/s: likewise (ControllerConfig::maxAngular is 1.0 rad/s)
+  SettleCriterion settle;        //!< when the servo is done
   const std::atomic<bool> *interrupt = nullptr; //!< raised (e.g. by a SIGINT handler): stop at the next iteration
 };
 
@@ -62,8 +66,8 @@ struct LoopOptions
   Each iteration k: the observer takes the view (a TooFewCorrespondences exception ends the run
   with StopReason::TooFewMatches), the controller computes the twist (a TooFewCorrespondences
   exception, e.g. after it dropped outliers, also ends it with TooFewMatches; any other with
-  ControllerError), the loop checks it is finite and scales it down to LoopOptions::maxLinear and
-  maxAngular if needed (a safety net for a user's controller), the robot applies it for one period
+  ControllerError), the loop checks it is finite and scales it down to LoopOptions::safetyMaxLinear and
+  safetyMaxAngular if needed (a safety net for a user's controller), the robot applies it for one period
   (a refusal ends it with RobotLimit), then every listener gets the IterationRecord. When the loop ends, the
   listeners get the LoopOutcome and the final state (the pose after the last command).
 

@@ -10,14 +10,30 @@
 
 #include <nlohmann/json.hpp>
 
+#include <siftvs/control/ControllerFactory.h>
 #include <siftvs/control/RunScore.h>
+#include <siftvs/control/ServoLoop.h>
 #include <siftvs/experiments/Perturbations.h>
+#include <siftvs/experiments/SimulatedServo.h>
 
 namespace siftvs::experiments
 {
 
 //! The perturbations as JSON (the command line's units: %, mm, deg).
 nlohmann::json perturbationsJson(const Perturbations &p);
+
+/*!
+  \brief The settings of a simulated servo as every program logs them (summary.json's "config", protocol.json):
+  scene, camera, texture, width, height, render_quality, perturbations, reference (the reference pose moved
+  from the scene's: [dx, dy, dz] mm, [rx, ry, rz] deg), sift {octave_layers, max_features, downscale},
+  min_matches, geometry, full_matcher, estimator, tracking, refine; the controller's dof, gain, feature_gains,
+  depth, robust, depth_feature, max_linear_m_s, max_angular_rad_s; the loop's max_iterations, period_s,
+  settle_mm, settle_deg, settle_window, settle_spread, safety_max_linear_m_s, safety_max_angular_rad_s.
+  Enum values are their names (EnumNames.h), which the programs' flags accept back. The method is not
+  included: a program adds "method" or "methods".
+*/
+nlohmann::json settingsJson(const SimulatedServoSpec &servo, const control::ControllerConfig &controller,
+                            const control::LoopOptions &loop);
 
 /*!
   \brief The JSON of a score (docs/figures.md): converged (strict success), stop_reason,
