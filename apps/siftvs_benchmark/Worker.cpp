@@ -69,30 +69,6 @@ PreparedStart Worker::prepare(const StartSource &source, std::size_t index)
 }
 
 
-// keypoints on the target plane, seen from the simulated camera
-control::Observer *Worker::idealObserver()
-{
-  if (!m_ideal) {
-    const sim::TargetGeometry target = m_servo.scene().target();
-    synthetic::SceneOptions options;
-    options.count = m_config.idealKeypoints;
-    options.halfWidth = target.halfWidth;
-    options.halfHeight = target.halfHeight;
-    options.seed = static_cast<unsigned int>(m_config.seed);
-    const vpHomogeneousMatrix wMo = target.wMo;
-    const vpHomogeneousMatrix cdMo = m_servo.referencePose().inverse() * wMo;
-    experiments::SimulatedServo &servo = m_servo;
-    m_ideal = std::make_unique<synthetic::SyntheticObserver>(
-        synthetic::SyntheticScene(options), cdMo, [&servo, wMo] { return servo.scene().cameraPose().inverse() * wMo; },
-        synthetic::KeypointNoise{}, 1, static_cast<std::size_t>(m_config.servo.match.minMatches));
-    const vpCameraParameters cam = m_servo.scene().cameraParameters();
-    m_ideal->scene().setFieldOfView(cam.get_u0() / cam.get_px(), cam.get_v0() / cam.get_py());
-    m_perturbedIdeal = std::make_unique<experiments::PerturbedObserver>(*m_ideal, m_config.servo.perturbations, cam);
-  }
-  return m_perturbedIdeal.get();
-}
-
-
 // one method from one start
 std::optional<RunRow> Worker::run(const PreparedStart &start, std::size_t method, const std::atomic<bool> &interrupt,
                                   const std::string &logDirectory)
@@ -120,9 +96,12 @@ std::optional<RunRow> Worker::run(const PreparedStart &start, std::size_t method
   const unsigned int seed = runSeed(m_config.seed, start.index); // the same for every method on this start
   control::Observer *observer = nullptr;
   if (m_config.observer == ObserverKind::Ideal) {
-    idealObserver();
-    m_perturbedIdeal->reseed(seed);
-    observer = m_perturbedIdeal.get();
+    if (!m_ideal) {
+      m_ideal = std::make_unique<experiments::IdealObserver>(m_servo, m_config.idealKeypoints,
+                                                             static_cast<unsigned int>(m_config.seed));
+    }
+    m_ideal->reseed(seed);
+    observer = m_ideal.get();
   }
   const control::LoopOutcome outcome =
       m_servo.run(start.start, *m_controllers[method], options, listeners, seed, observer);

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include <siftvs/control/TwistController.h>
+#include <siftvs/experiments/IdealObserver.h>
 #include <siftvs/experiments/SimulatedServo.h>
-#include <siftvs/synthetic/SyntheticObserver.h>
 
 #include "BenchmarkConfig.h"
 #include "RunRow.h"
@@ -79,14 +79,10 @@ public:
                             const std::string &logDirectory);
 
 private:
-  //! The ideal observer for the current scene (built once).
-  control::Observer *idealObserver();
-
   const BenchmarkConfig &m_config;
   experiments::SimulatedServo m_servo;
   std::vector<std::unique_ptr<control::TwistController>> m_controllers;
-  std::unique_ptr<synthetic::SyntheticObserver> m_ideal;
-  std::unique_ptr<experiments::PerturbedObserver> m_perturbedIdeal;
+  std::unique_ptr<experiments::IdealObserver> m_ideal; // ObserverKind::Ideal, made on first use
 };
 
 } // namespace siftvs::benchmark

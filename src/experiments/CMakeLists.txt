@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 siftvs_add_library(experiments SOURCES
   CsvLog.cpp
+  IdealObserver.cpp
   Perturbations.cpp
   TexturePerturbation.cpp
   RenderedObserver.cpp
@@ -11,5 +12,5 @@ siftvs_add_library(experiments SOURCES
   SimulatedServo.cpp
   VideoRecorder.cpp
 )
-target_link_libraries(siftvs_experiments PUBLIC siftvs::control siftvs::perception siftvs::sim
+target_link_libraries(siftvs_experiments PUBLIC siftvs::control siftvs::perception siftvs::sim siftvs::synthetic
   nlohmann_json::nlohmann_json opencv_core opencv_videoio PRIVATE opencv_imgproc)

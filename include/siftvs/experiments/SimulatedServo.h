@@ -93,6 +93,8 @@ public:
   RenderedObserver &observer() { return m_observer; }
   //! The matcher (its reference set from the reference view).
   perception::SiftMatcher &matcher() { return m_matcher; }
+  //! The perturbations of the spec.
+  const Perturbations &perturbations() const { return m_perturbations; }
   //! What the last run's texture perturbation drew (all neutral without Perturbations::texture).
   const TexturePerturbationDraw &textureDraw() const { return m_textureDraw; }
   //! The reference view's keypoints, shareable with other servos of the same spec (any thread).
