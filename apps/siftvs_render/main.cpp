@@ -7,16 +7,14 @@
 #include <siftvs/sim/Scene.h>
 #include <siftvs/sim/SceneSetup.h>
 
+#include "DepthFile.h"
+
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -28,8 +26,6 @@ using namespace siftvs::sim;
 constexpr int kExitRuntimeError = 1;
 constexpr int kExitUsage = 2;
 constexpr int kMaxSide = 8192;
-// Depth beyond this fraction of zfar is background (0.7 zfar behind the skybox, zfar otherwise).
-constexpr double kBackgroundFraction = 0.69;
 
 // Command-line settings.
 struct Arguments
@@ -45,75 +41,6 @@ struct Arguments
   int height = 480;
   bool quality = false;
 };
-
-// Lower-case extension of a path, with its dot.
-std::string extensionOf(const std::string &path)
-{
-  const std::size_t dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot);
-  for (char &c : ext) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return ext;
-}
-
-// A float32 .npy file (format 1.0), row-major height x width.
-void writeNpy(const std::string &path, const cv::Mat &depth)
-{
-  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(depth.rows) + ", " +
-                       std::to_string(depth.cols) + "), }";
-  // Magic (6) + version (2) + header length (2) + header must be a multiple of 64, ending in '\n'.
-  while ((10 + header.size() + 1) % 64 != 0) {
-    header += ' ';
-  }
-  header += '\n';
-  std::ofstream out(path, std::ios::binary);
-  const auto len = static_cast<std::uint16_t>(header.size());
-  out.write("\x93NUMPY\x01\x00", 8);
-  out.put(static_cast<char>(len & 0xff));
-  out.put(static_cast<char>(len >> 8));
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  out.write(reinterpret_cast<const char *>(depth.ptr<float>()),
-            static_cast<std::streamsize>(depth.total() * sizeof(float)));
-  if (!out) {
-    throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
-  }
-}
-
-// .png: 16-bit millimetres, 0 = no hit; .tif/.tiff/.npy: 32-bit float metres, NaN = no hit.
-void writeDepth(const std::string &path, const cv::Mat &depth, double zFar)
-{
-  const std::string ext = extensionOf(path);
-  const float background = static_cast<float>(kBackgroundFraction * zFar);
-  if (ext == ".png") {
-    cv::Mat mm(depth.size(), CV_16UC1);
-    for (int v = 0; v < depth.rows; ++v) {
-      for (int u = 0; u < depth.cols; ++u) {
-        const float z = depth.at<float>(v, u);
-        const double value = z >= background ? 0.0 : std::round(z * 1000.0);
-        mm.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::min(value, 65535.0));
-      }
-    }
-    if (!cv::imwrite(path, mm)) {
-      throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
-    }
-    return;
-  }
-  cv::Mat metres = depth.clone();
-  metres.setTo(std::numeric_limits<float>::quiet_NaN(), depth >= background);
-  if (ext == ".npy") {
-    writeNpy(path, metres);
-  }
-  else if (ext == ".tif" || ext == ".tiff") {
-    if (!cv::imwrite(path, metres)) {
-      throw siftvs::Exception(siftvs::Exception::Code::IoError, "cannot write '" + path + "'");
-    }
-  }
-  else {
-    throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument,
-                            "--depth: unknown format '" + ext + "' (use .png, .tif, .tiff or .npy)");
-  }
-}
 
 // Puts the camera at (keyframe's, or the current state's) camera pose * cref_M_c through its robot (mocap body or the Katana's
 // inverse kinematics); a pose the Katana cannot reach exactly is a warning, not an error.
@@ -159,7 +86,7 @@ int run(const Arguments &args)
   }
   if (!args.depth.empty()) {
     setup.renderer().renderDepth(model.data(), setup.cameraId(), depth);
-    writeDepth(args.depth, depth, setup.renderer().zFar());
+    siftvs::render::writeDepth(args.depth, depth, setup.renderer());
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 # Runs siftvs_render with ARGS, --out OUT and --depth DEPTH, then checks that both files exist and
-# that the image is not blank (a blank PNG of this size compresses to far below the bound).
+# that the image is not blank (a blank PNG of this size compresses to far below the bound) and that a
+# .npy depth has the NumPy layout and size.
 # Usage: cmake -DRENDER=... -DOUT=... -DDEPTH=... -DARGS=a;b;c -P check_render_cli.cmake
 file(REMOVE "${OUT}" "${DEPTH}")
 execute_process(COMMAND "${RENDER}" ${ARGS} --out "${OUT}" --depth "${DEPTH}"
@@ -15,4 +16,31 @@ endforeach()
 file(SIZE "${OUT}" size)
 if(size LESS 4000)
   message(FATAL_ERROR "${OUT} is only ${size} bytes: blank image?")
+endif()
+# a .npy depth: NumPy's magic and version 1.0, a header padded to a multiple of 64 bytes, then height x width
+# float32
+if(DEPTH MATCHES "\\.npy$")
+  file(READ "${DEPTH}" magic LIMIT 8 HEX)
+  if(NOT magic STREQUAL "934e554d50590100")
+    message(FATAL_ERROR "${DEPTH}: not a NumPy 1.0 file (starts ${magic})")
+  endif()
+  file(READ "${DEPTH}" length_hex OFFSET 8 LIMIT 2 HEX) # little-endian uint16
+  string(SUBSTRING "${length_hex}" 0 2 low)
+  string(SUBSTRING "${length_hex}" 2 2 high)
+  math(EXPR header_length "0x${high}${low}")
+  math(EXPR data_offset "10 + ${header_length}")
+  math(EXPR aligned "${data_offset} % 64")
+  if(NOT aligned EQUAL 0)
+    message(FATAL_ERROR "${DEPTH}: the data starts at byte ${data_offset}, not on a 64-byte boundary")
+  endif()
+  file(READ "${DEPTH}" header OFFSET 10 LIMIT ${header_length})
+  string(REGEX MATCH "'shape': \\(([0-9]+), ([0-9]+)\\)" shape "${header}")
+  if(NOT shape)
+    message(FATAL_ERROR "${DEPTH}: no shape in the header '${header}'")
+  endif()
+  math(EXPR expected "${data_offset} + ${CMAKE_MATCH_1} * ${CMAKE_MATCH_2} * 4")
+  file(SIZE "${DEPTH}" depth_size)
+  if(NOT depth_size EQUAL expected)
+    message(FATAL_ERROR "${DEPTH}: ${depth_size} bytes, expected ${expected} for shape ${CMAKE_MATCH_1} x ${CMAKE_MATCH_2}")
+  endif()
 endif()

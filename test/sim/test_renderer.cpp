@@ -341,7 +341,23 @@ TEST(Renderer, EmptyPixelsReadTheFarPlane)
   vpImage<float> Z;
   scene.renderer->renderDepth(scene.model.data(), scene.camera->cameraId(), Z);
   EXPECT_NEAR(Z[24][32], scene.renderer->zFar(), 1e-3 * scene.renderer->zFar());
+  EXPECT_TRUE(scene.renderer->isNoHit(Z[24][32]));
   EXPECT_NEAR(scene.renderer->zNear(), 0.01, 1e-8); // vis.map.znear is a float
+}
+
+TEST(Renderer, NoHitIsTheFarPlaneAndTheSkyboxNotTheTarget)
+{
+  RenderOptions options;
+  options.width = 64;
+  options.height = 48;
+  FreeScene scene(options);
+  vpImage<float> Z;
+  scene.renderer->renderDepth(scene.model.data(), scene.camera->cameraId(), Z);
+  EXPECT_FALSE(scene.renderer->isNoHit(Z[24][32])); // the target, 0.25 m ahead
+  const auto zFar = static_cast<float>(scene.renderer->zFar());
+  EXPECT_TRUE(scene.renderer->isNoHit(zFar));
+  EXPECT_TRUE(scene.renderer->isNoHit(0.7f * zFar)); // where MuJoCo draws the skybox
+  EXPECT_FALSE(scene.renderer->isNoHit(0.6f * zFar));
 }
 
 TEST(Renderer, AllOutputFormatsAgree)

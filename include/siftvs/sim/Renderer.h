@@ -76,7 +76,8 @@ public:
     \param camId the camera
     \param rgb   3 * width * height bytes, RGB, top row first; or null
     \param depth width * height floats, metres along the optical axis, top row first; or null.
-                 Where nothing is hit the value is zFar() (or about 0.7 zFar() behind the skybox).
+                 Where nothing is hit the value is zFar() (or about 0.7 zFar() behind the skybox):
+                 isNoHit() tells those pixels.
     \throws siftvs::Exception InvalidArgument for a bad camId, RenderError on a GL error
   */
   void render(mjData *d, int camId, unsigned char *rgb, float *depth);
@@ -101,6 +102,13 @@ public:
   double zNear() const noexcept { return m_near; }
   //! Far clipping distance in metres (vis.map.zfar * stat.extent): the depth of empty pixels.
   double zFar() const noexcept { return m_far; }
+  /*!
+    Whether \p depth (metres, from render()) is a pixel where nothing was hit: at or beyond kNoHitFraction
+    zFar(), since MuJoCo draws its skybox at about 0.7 zFar() and leaves empty pixels at zFar().
+  */
+  bool isNoHit(float depth) const noexcept { return depth >= kNoHitFraction * m_far; }
+  //! The fraction of zFar() from which a depth is no hit (isNoHit()): just in front of the skybox.
+  static constexpr double kNoHitFraction = 0.69;
 
 private:
   //! Deleter of an OSMesa context.
