@@ -3,7 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include <siftvs/Exception.h>
-#include <siftvs/sim/KatanaRobot.h>
+#include <siftvs/sim/KatanaArm.h>
 
 namespace siftvs::experiments
 {
@@ -17,6 +17,15 @@ const Perturbations &checked(const Perturbations &p)
   return p;
 }
 
+
+// the Katana's options with the perturbations' hand-eye error (a free camera has no hand: it ignores them)
+sim::KatanaOptions katanaOptions(const Perturbations &p)
+{
+  sim::KatanaOptions options;
+  options.cMcBelieved = sim::displacementToPose(p.handEye);
+  return options;
+}
+
 } // namespace
 
 
@@ -24,16 +33,13 @@ const Perturbations &checked(const Perturbations &p)
 SimulatedServo::SimulatedServo(const SimulatedServoSpec &spec)
   : m_scene(spec.scene),
     m_controllerCam(perturbedIntrinsics(m_scene.cameraParameters(), checked(spec.perturbations).intrinsicsError)),
-    m_robot(m_scene.makeRobot()),
+    m_robot(m_scene.makeRobot(katanaOptions(spec.perturbations))),
     m_matcher(m_controllerCam, spec.sift, spec.match),
     m_observer(m_scene, m_matcher),
     m_perturbations(spec.perturbations)
 {
   const Perturbations &p = spec.perturbations;
   m_observer.setPerturbations(p, m_scene.cameraParameters());
-  if (auto *katana = dynamic_cast<sim::KatanaRobot *>(m_robot.get())) {
-    katana->setHandEyeError(sim::displacementToPose(p.handEye));
-  }
   const control::RobotStatus status = m_robot->moveTo(m_scene.referencePose(spec.reference));
   if (!status.ok()) {
     throw Exception(Exception::Code::InvalidArgument,

@@ -12,6 +12,7 @@ KatanaRobot::KatanaRobot(Model &model, const KatanaOptions &options) : m_arm(mod
 {
   m_arm.reset();
   m_ikSeed = m_arm.q();
+  setHandEyeError(options.cMcBelieved);
 }
 
 

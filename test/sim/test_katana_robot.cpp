@@ -147,6 +147,30 @@ TEST_F(KatanaRobotTest, AHandEyeErrorMovesTheCameraWithTheBelievedMount)
   EXPECT_LT(relativeGap(achieved(wMc0, robot.pose()), v), kTrackingTolerance);
 }
 
+TEST(KatanaRobot, AHandEyeErrorInTheOptionsIsTheSetters)
+{
+  const vpHomogeneousMatrix cMcBelieved = siftvs::sim::displacementToPose({5, 0, 0, 0, 0, 10});
+  const vpColVector v = twist(0.03, -0.02, 0.02, 0, 0, 0.2);
+  const auto movedBy = [&v](KatanaRobot &robot) {
+    const vpHomogeneousMatrix wMc0 = robot.pose();
+    EXPECT_TRUE(robot.applyTwist(v, kPeriod).ok());
+    return achieved(wMc0, robot.pose());
+  };
+  Model byOptionsModel(siftvs::sim::scenePath(siftvs::sim::SceneKind::Katana));
+  siftvs::sim::KatanaOptions options;
+  options.cMcBelieved = cMcBelieved;
+  KatanaRobot byOptions(byOptionsModel, options);
+  Model bySetterModel(siftvs::sim::scenePath(siftvs::sim::SceneKind::Katana));
+  KatanaRobot bySetter(bySetterModel);
+  bySetter.setHandEyeError(cMcBelieved);
+  const vpColVector a = movedBy(byOptions);
+  const vpColVector b = movedBy(bySetter);
+  for (unsigned int i = 0; i < 6; ++i) {
+    EXPECT_DOUBLE_EQ(a[i], b[i]) << i; // the same arithmetic from the same state
+  }
+  EXPECT_GT(relativeGap(a, v), kHandEyeDirectionGap);
+}
+
 TEST_F(KatanaRobotTest, BadTwistsThrow)
 {
   EXPECT_THROW(robot.applyTwist(vpColVector(5), kPeriod), siftvs::Exception);

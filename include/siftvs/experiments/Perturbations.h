@@ -33,8 +33,9 @@ struct Perturbations
   double lightAzimuthDeg = 0.0; //!< the lights' direction of the current frames, turned about the vertical, deg
   double intrinsicsError = 0.0; //!< the controller's focal lengths and principal point off by this fraction
   double depthError = 0.0;      //!< the controller's Z* off by this fraction
-  sim::Displacement handEye;    //!< the Katana's belief of its camera mount, off by this (mm, deg)
-  double wrongMatches = 0.0;    //!< fraction of the verified correspondences made wrong
+  sim::Displacement
+      handEye; //!< the Katana's belief of its camera mount, off by this (mm, deg; KatanaOptions::cMcBelieved; a free camera has no hand-eye transform and ignores it)
+  double wrongMatches = 0.0; //!< fraction of the verified correspondences made wrong
   /*!
     The target's texture as the current frames see it, drawn anew for each run from the clean one
     (the reference image's) by perturbTexture() with the run's perturbation seed (TexturePerturbation.h)

@@ -40,6 +40,12 @@ struct KatanaOptions
       every physics step: MuJoCo 2.2 has no gravcomp, and the servos then only handle tracking
       errors, so the camera pose equals the forward kinematics of the commanded joints. */
   bool gravityCompensation = true;
+  /*!
+    A wrong hand-eye calibration for KatanaRobot (the arm itself ignores it): where the robot believes the
+    camera is mounted, \f$ {}^c\mathbf M_{c'} \f$ (m), unknown to the controller; identity (the default):
+    none. See KatanaRobot::setHandEyeError().
+  */
+  vpHomogeneousMatrix cMcBelieved;
 };
 
 //! What applyCameraTwist() did in one control period.
