@@ -23,15 +23,6 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 
-// what an iteration leads to
-enum class Step
-{
-  Continue,  //!< go on with the next iteration
-  StopAfter, //!< this iteration is recorded, then the run ends
-  StopBefore //!< nothing was done in this iteration: the run ends at its pose
-};
-
-
 // iterate()'s observe step, apart so its two failure reasons read in one place: false with outcome filled on a throw
 bool observeInto(Observer &observer, Correspondences &correspondences, IterationRecord &record, LoopOutcome &outcome)
 {
