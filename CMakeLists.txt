@@ -30,6 +30,10 @@ include(siftvsLibrary)
 find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
+# src/common: the small internal helpers (Numeric.h) every library and program shares; build tree only
+add_library(siftvs_common_internal INTERFACE)
+target_include_directories(siftvs_common_internal INTERFACE ${PROJECT_SOURCE_DIR}/src/common)
+
 add_subdirectory(src/features)
 add_subdirectory(src/control)
 add_subdirectory(src/synthetic)

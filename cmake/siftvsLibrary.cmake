@@ -3,7 +3,8 @@
 # directory, the project's warnings, and installed into the exported siftvsTargets.
 # Its internal headers live beside its sources (src/<component>/, included as "Header.h"); the
 # target siftvs_<component>_internal (build tree only, never installed) gives that directory to the
-# tests, benchmarks and fuzz targets that exercise them.
+# tests, benchmarks and fuzz targets that exercise them. Every library also sees src/common (the
+# helpers all share, Numeric.h) through siftvs_common_internal, privately.
 function(siftvs_add_library component)
   cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
   set(target siftvs_${component})
@@ -19,9 +20,11 @@ function(siftvs_add_library component)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # the shared internal helpers (src/common), never part of the exported interface
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:siftvs_common_internal>)
   add_library(${target}_internal INTERFACE)
   target_include_directories(${target}_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target}_internal INTERFACE ${target})
+  target_link_libraries(${target}_internal INTERFACE ${target} siftvs_common_internal)
   siftvs_set_warnings(${target})
   install(TARGETS ${target} EXPORT siftvsTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

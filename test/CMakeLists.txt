@@ -10,6 +10,7 @@ function(siftvs_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(features)
 add_subdirectory(control)
 if(SIFTVS_BUILD_SIM)

@@ -2,6 +2,8 @@
 
 #include <siftvs/sim/PoseDisplacement.h>
 
+#include "Numeric.h"
+
 namespace siftvs::apps
 {
 
@@ -118,7 +120,7 @@ void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoS
   spec.perturbations.handEye = sim::parseDisplacement(deferred.handEye);
   spec.reference = sim::parseDisplacement(deferred.reference);
   loop.settle.translation = 1e-3 * deferred.settleMm;
-  loop.settle.rotation = deferred.settleDeg * M_PI / 180.0;
+  loop.settle.rotation = detail::radians(deferred.settleDeg);
 }
 
 } // namespace siftvs::apps

@@ -12,7 +12,8 @@ add_library(siftvs_benchmark_core STATIC
   Worker.cpp
 )
 target_include_directories(siftvs_benchmark_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(siftvs_benchmark_core PUBLIC siftvs_app_common siftvs::experiments siftvs::synthetic)
+target_link_libraries(siftvs_benchmark_core PUBLIC siftvs_app_common siftvs::experiments siftvs::synthetic
+  PRIVATE siftvs_common_internal)
 siftvs_set_warnings(siftvs_benchmark_core)
 find_package(Threads REQUIRED)
 target_link_libraries(siftvs_benchmark_core PUBLIC Threads::Threads)

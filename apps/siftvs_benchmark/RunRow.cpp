@@ -9,12 +9,14 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::benchmark
 {
 namespace
 {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = detail::kDegPerRad;
 constexpr std::size_t kColumns = 30;
 
 // a double that reads back bit for bit

@@ -9,25 +9,17 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::benchmark
 {
 namespace
 {
 
-// SplitMix64 finalizer: a well-mixed 64-bit value of x
-std::uint64_t mix(std::uint64_t x)
-{
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-
 // uniform in [-1, 1) from 53 random bits
 double symmetricUnit(std::mt19937_64 &engine)
 {
-  const double unit = static_cast<double>(engine() >> 11) * 0x1.0p-53; // [0, 1)
+  const double unit = detail::unitFrom53Bits(engine()); // [0, 1)
   return 2.0 * unit - 1.0;
 }
 
@@ -35,7 +27,8 @@ double symmetricUnit(std::mt19937_64 &engine)
 // the stream of one (seed, start, attempt)
 std::mt19937_64 streamOf(std::uint64_t seed, std::size_t index, unsigned int attempt)
 {
-  return std::mt19937_64(mix(mix(mix(seed) ^ static_cast<std::uint64_t>(index)) ^ attempt));
+  return std::mt19937_64(
+      detail::splitMix64(detail::splitMix64(detail::splitMix64(seed) ^ static_cast<std::uint64_t>(index)) ^ attempt));
 }
 
 
@@ -69,7 +62,7 @@ vpColVector LookAtSampler::lookAtPoint(std::size_t index, unsigned int attempt) 
   }
   const double radius =
       m_ranges.circleStepM * static_cast<double>(1 + index % static_cast<std::size_t>(m_ranges.circles));
-  const double angle = M_PI * symmetricUnit(engine);
+  const double angle = detail::kPi * symmetricUnit(engine);
   vpColVector p(4, 0.0);
   p[0] = radius * std::cos(angle);
   p[1] = radius * std::sin(angle);
@@ -87,7 +80,7 @@ sim::Displacement LookAtSampler::draw(std::size_t index, unsigned int attempt, c
   const double cz = 0.5 * m_ranges.boxZM * symmetricUnit(engine);
   const vpColVector target = cdMo * lookAtPoint(index, attempt);
   engine(); // the look-at angle's draw (lookAtPoint read it from its own copy of the stream)
-  const double roll = m_ranges.rollDeg * M_PI / 180.0 * symmetricUnit(engine);
+  const double roll = detail::radians(m_ranges.rollDeg) * symmetricUnit(engine);
 
   vpColVector z(3), x(3, 0.0);
   z[0] = target[0] - cx;

@@ -10,6 +10,8 @@
 #include "MomentController.h"
 #include "PointIbvsController.h"
 
+#include "Numeric.h"
+
 namespace siftvs::control
 {
 namespace
@@ -140,7 +142,7 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     throw Exception(Exception::Code::InvalidArgument, "the number of servoed axes (dof) must be 4 or 6");
   }
   for (double value : {config.gain, config.desiredDepth, config.maxLinear, config.maxAngular}) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
+    if (!detail::isPositiveFinite(value)) {
       throw Exception(Exception::Code::InvalidArgument,
                       "the gain, the desired depth and the speed limits must be finite and > 0");
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Numeric.h"
+
 namespace siftvs::control
 {
 namespace
@@ -27,8 +29,8 @@ double distanceFromSegment(const std::array<double, 3> &p, const std::array<doub
 bool vitvsSuccess(double initialTranslation, double initialRotation, double finalTranslation, double finalRotation)
 {
   constexpr double kRelative = 0.1;
-  constexpr double kTranslation = 0.01;                            // m
-  constexpr double kRotation = 1.0 * 3.14159265358979323846 / 180; // rad
+  constexpr double kTranslation = 0.01;              // m
+  constexpr double kRotation = detail::radians(1.0); // rad
   const bool relative =
       finalTranslation < kRelative * initialTranslation && finalRotation < kRelative * initialRotation;
   const bool absolute = finalTranslation < kTranslation && finalRotation < kRotation;

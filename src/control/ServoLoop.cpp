@@ -12,6 +12,8 @@
 #include <siftvs/Exception.h>
 #include <siftvs/TwistLimits.h>
 
+#include "Numeric.h"
+
 namespace siftvs::control
 {
 namespace
@@ -98,7 +100,7 @@ std::string settledMessage(const SettleCriterion &settle)
 {
   std::ostringstream message;
   message << std::setprecision(3) << "the commanded motion averaged below " << 1e3 * settle.translation << " mm and "
-          << settle.rotation * 180.0 / M_PI << " deg over " << settle.iterations << " iterations";
+          << detail::degrees(settle.rotation) << " deg over " << settle.iterations << " iterations";
   return message.str();
 }
 
@@ -109,7 +111,7 @@ std::string settledMessage(const SettleCriterion &settle)
 ServoLoop::ServoLoop(Observer &observer, TwistController &controller, Robot &robot, const LoopOptions &options)
   : m_observer(observer), m_controller(controller), m_robot(robot), m_options(options)
 {
-  if (options.maxIterations < 0 || !(options.period > 0.0) || !std::isfinite(options.period)) {
+  if (options.maxIterations < 0 || !detail::isPositiveFinite(options.period)) {
     throw Exception(Exception::Code::InvalidArgument, "ServoLoop: maxIterations must be >= 0 and the period > 0 s");
   }
   if (!(options.safetyMaxLinear > 0.0) || !std::isfinite(options.safetyMaxLinear) ||

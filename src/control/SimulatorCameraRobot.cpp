@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "Numeric.h"
+
 namespace siftvs::control
 {
 namespace
@@ -26,7 +28,7 @@ SimulatorCameraRobot::SimulatorCameraRobot(const vpHomogeneousMatrix &wMc)
 // wMc <- wMc exp(v period)
 RobotStatus SimulatorCameraRobot::applyTwist(const vpColVector &v_c, double period)
 {
-  if (v_c.size() != 6 || !(period > 0.0) || !std::isfinite(period)) {
+  if (v_c.size() != 6 || !detail::isPositiveFinite(period)) {
     return {RobotStop::Fault, "SimulatorCameraRobot: needs a 6-vector twist and a positive period"};
   }
   for (unsigned int i = 0; i < 6; ++i) {

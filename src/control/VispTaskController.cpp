@@ -6,6 +6,8 @@
 #include <siftvs/Exception.h>
 #include <siftvs/TwistLimits.h>
 
+#include "Numeric.h"
+
 namespace siftvs::control
 {
 namespace
@@ -27,7 +29,7 @@ VispTaskController::VispTaskController(const BaselineSettings &settings) : m_set
     throw Exception(Exception::Code::InvalidArgument, "ViSP baseline: dof must be 4 or 6");
   }
   for (double value : {settings.gain, settings.desiredDepth, settings.maxLinear, settings.maxAngular}) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
+    if (!detail::isPositiveFinite(value)) {
       throw Exception(Exception::Code::InvalidArgument,
                       "ViSP baseline: gain, desired depth and speed limits must be finite and > 0");
     }

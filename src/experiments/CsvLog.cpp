@@ -5,12 +5,14 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::experiments
 {
 namespace
 {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = detail::kDegPerRad;
 
 } // namespace
 

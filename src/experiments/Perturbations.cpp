@@ -8,6 +8,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::experiments
 {
 
@@ -44,10 +46,7 @@ vpCameraParameters perturbedIntrinsics(const vpCameraParameters &cam, double err
 // SplitMix64's finalizer over both seeds: neighbouring runs get unrelated streams
 unsigned int runPerturbationSeed(unsigned int base, unsigned int run)
 {
-  std::uint64_t z = (static_cast<std::uint64_t>(base) << 32 | run) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return static_cast<unsigned int>((z ^ (z >> 31)) >> 32);
+  return static_cast<unsigned int>(detail::splitMix64(static_cast<std::uint64_t>(base) << 32 | run) >> 32);
 }
 
 
@@ -120,7 +119,7 @@ void ImagePerturber::apply(cv::Mat &gray, bool currentFrame)
   }
   if (currentFrame && m_p.occluder > 0.0) {
     const int width = std::max(1, static_cast<int>(std::lround(m_p.occluder * gray.cols)));
-    const double phase = 0.5 * (1.0 - std::cos(2.0 * M_PI * m_frame / kOccluderPeriod)); // 0 -> 1 -> 0
+    const double phase = 0.5 * (1.0 - std::cos(2.0 * detail::kPi * m_frame / kOccluderPeriod)); // 0 -> 1 -> 0
     const int left = static_cast<int>(std::lround(phase * (gray.cols - width)));
     gray(cv::Rect(left, 0, width, gray.rows)).setTo(cv::Scalar(40));
     ++m_frame;

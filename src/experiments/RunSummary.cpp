@@ -4,12 +4,14 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::experiments
 {
 namespace
 {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = detail::kDegPerRad;
 
 // a translation in mm
 std::array<double, 3> mm(const std::array<double, 3> &t) { return {1e3 * t[0], 1e3 * t[1], 1e3 * t[2]}; }

@@ -8,6 +8,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::experiments
 {
 namespace
@@ -22,17 +24,8 @@ enum Stream : std::uint64_t
   kNoiseStream = 4
 };
 
-// SplitMix64 finalizer: a well-mixed 64-bit value of x
-std::uint64_t mix(std::uint64_t x)
-{
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // uniform in [0, 1) from 53 random bits (the standard fixes mt19937_64's output, not its distributions')
-double unit(std::mt19937_64 &engine) { return static_cast<double>(engine() >> 11) * 0x1.0p-53; }
+double unit(std::mt19937_64 &engine) { return detail::unitFrom53Bits(engine()); }
 
 // uniform in [a, b)
 double uniform(std::mt19937_64 &engine, double a, double b) { return a + (b - a) * unit(engine); }
@@ -113,7 +106,7 @@ TexturePerturbationDraw perturbTexture(const cv::Mat &clean, TexturePerturbation
                     "texture perturbation: the texture must be a non-empty 8-bit image with 1 or 3 channels");
   }
   check(ranges);
-  const auto stream = [seed](Stream s) { return std::mt19937_64(mix(mix(seed) ^ s)); };
+  const auto stream = [seed](Stream s) { return std::mt19937_64(detail::splitMix64(detail::splitMix64(seed) ^ s)); };
   const bool all = kind == TexturePerturbation::Vitvs;
   TexturePerturbationDraw draw;
   cv::Mat work;
@@ -140,7 +133,7 @@ TexturePerturbationDraw perturbTexture(const cv::Mat &clean, TexturePerturbation
   if (all || kind == TexturePerturbation::StaticNoise) {
     draw.noiseSigma = 255.0 * ranges.noiseSigma;
     cv::Mat noise(work.size(), work.type());
-    cv::RNG rng(mix(seed ^ kNoiseStream));
+    cv::RNG rng(detail::splitMix64(seed ^ kNoiseStream));
     rng.fill(noise, cv::RNG::NORMAL, 0.0, draw.noiseSigma);
     work += noise;
   }

@@ -8,6 +8,8 @@
 
 #include "KeypointKinematics.h"
 
+#include "Numeric.h"
+
 namespace siftvs
 {
 namespace
@@ -67,7 +69,7 @@ void FeatureMeanOrientation::print(unsigned int select) const
 {
   std::cout << "FeatureMeanOrientation:";
   if (FEATURE_LINE[0] & select) {
-    std::cout << " gamma = " << s[0] << " rad (" << s[0] * 180.0 / M_PI << " deg)";
+    std::cout << " gamma = " << s[0] << " rad (" << detail::degrees(s[0]) << " deg)";
   }
   std::cout << std::endl;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "Numeric.h"
+
 namespace siftvs
 {
 
@@ -44,9 +46,9 @@ Row6 scaleInteraction(double x, double y, double scale, double rho)
 // angle into (-pi, pi]
 double wrapAngle(double angle)
 {
-  double a = std::remainder(angle, 2.0 * M_PI); // in [-pi, pi]
-  if (a <= -M_PI) {
-    a += 2.0 * M_PI;
+  double a = std::remainder(angle, 2.0 * detail::kPi); // in [-pi, pi]
+  if (a <= -detail::kPi) {
+    a += 2.0 * detail::kPi;
   }
   return a;
 }

@@ -15,6 +15,8 @@
 #include "OutlierRejection.h"
 #include "ScaleDepth.h"
 
+#include "Numeric.h"
+
 namespace siftvs
 {
 namespace
@@ -153,7 +155,7 @@ MomentServo::Impl::Impl(Scheme scheme, Controller controller)
 // gain in 1/s
 void MomentServo::Impl::setLambda(double lambda)
 {
-  if (!(lambda > 0.0) || !std::isfinite(lambda)) {
+  if (!detail::isPositiveFinite(lambda)) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setLambda: the gain must be finite and > 0");
   }
   m_lambda = lambda;
@@ -167,7 +169,7 @@ void MomentServo::Impl::setFeatureGains(const vpColVector &gains)
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setFeatureGains: needs one gain per feature row");
   }
   for (unsigned int k = 0; k < m_dimension; ++k) {
-    if (!(gains[k] > 0.0) || !std::isfinite(gains[k])) {
+    if (!detail::isPositiveFinite(gains[k])) {
       throw Exception(Exception::Code::InvalidArgument, "MomentServo::setFeatureGains: gains must be finite and > 0");
     }
     m_featureGains[k] = gains[k];
@@ -178,7 +180,7 @@ void MomentServo::Impl::setFeatureGains(const vpColVector &gains)
 // desired depth in m
 void MomentServo::Impl::setDesiredDepth(double Zstar)
 {
-  if (!(Zstar > 0.0) || !std::isfinite(Zstar)) {
+  if (!detail::isPositiveFinite(Zstar)) {
     throw Exception(Exception::Code::InvalidArgument, "MomentServo::setDesiredDepth: Z* must be finite and > 0 m");
   }
   m_Zstar = Zstar;

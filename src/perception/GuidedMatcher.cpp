@@ -8,6 +8,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
@@ -53,7 +55,7 @@ GuidedMatcher::GuidedMatcher(double ratio, bool oneToOne, double maxDescriptorDi
     throw Exception(Exception::Code::InvalidArgument,
                     "GuidedMatcher: ratio must be in (0, 1], got " + std::to_string(ratio));
   }
-  if (!std::isfinite(maxDescriptorDistance) || maxDescriptorDistance <= 0.0) {
+  if (!detail::isPositiveFinite(maxDescriptorDistance)) {
     throw Exception(Exception::Code::InvalidArgument,
                     "GuidedMatcher: maxDescriptorDistance must be > 0, got " + std::to_string(maxDescriptorDistance));
   }
@@ -67,7 +69,7 @@ RatioMatchCounts GuidedMatcher::match(const std::vector<cv::KeyPoint> &current, 
   matches.clear();
   m_candidates.clear();
   RatioMatchCounts counts;
-  if (!(radiusPx > 0.0) || !std::isfinite(radiusPx)) {
+  if (!detail::isPositiveFinite(radiusPx)) {
     throw Exception(Exception::Code::InvalidArgument,
                     "GuidedMatcher::match: radius must be > 0 px, got " + std::to_string(radiusPx));
   }

@@ -7,6 +7,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
@@ -33,7 +35,7 @@ SiftPoint toSiftPoint(const cv::KeyPoint &keypoint, const vpCameraParameters &ca
   const double px = cam.get_px();
   const double py = cam.get_py();
   p.scale = size / std::sqrt(px * py);
-  const double theta = angleDeg * M_PI / 180.0;
+  const double theta = detail::radians(angleDeg);
   p.angle = std::atan2(std::sin(theta) / py, std::cos(theta) / px);
   return p;
 }

@@ -4,6 +4,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
@@ -16,8 +18,8 @@ cv::KeyPoint toFullResolution(const cv::KeyPoint &keypoint, double sx, double sy
   out.size = static_cast<float>(keypoint.size / std::sqrt(sx * sy));
   if (sx != sy && keypoint.angle >= 0.0f) {
     // a direction stretches by (1/sx, 1/sy); keep OpenCV's [0, 360) degrees, -1 ("none") untouched
-    const double theta = keypoint.angle * M_PI / 180.0;
-    double deg = std::atan2(std::sin(theta) / sy, std::cos(theta) / sx) * 180.0 / M_PI;
+    const double theta = detail::radians(keypoint.angle);
+    double deg = detail::degrees(std::atan2(std::sin(theta) / sy, std::cos(theta) / sx));
     if (deg < 0.0) {
       deg += 360.0;
     }

@@ -5,6 +5,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
@@ -39,7 +41,7 @@ void validate(const SiftOptions &o)
   if (!std::isfinite(o.edgeThreshold) || o.edgeThreshold < 1.0) {
     reject(where, "edgeThreshold", "must be finite and >= 1", o.edgeThreshold);
   }
-  if (!std::isfinite(o.sigma) || o.sigma <= 0.0) {
+  if (!detail::isPositiveFinite(o.sigma)) {
     reject(where, "sigma", "must be finite and > 0 px", o.sigma);
   }
 }
@@ -62,7 +64,7 @@ namespace
 void validateTracking(const TrackingOptions &t)
 {
   const char *where = "MatchOptions";
-  if (!std::isfinite(t.windowPx) || t.windowPx <= 0.0) {
+  if (!detail::isPositiveFinite(t.windowPx)) {
     reject(where, "tracking.windowPx", "must be finite and > 0 px", t.windowPx);
   }
   if (!std::isfinite(t.windowGrowth) || t.windowGrowth < 0.0) {
@@ -71,7 +73,7 @@ void validateTracking(const TrackingOptions &t)
   if (!std::isfinite(t.maxWindowPx) || t.maxWindowPx < t.windowPx) {
     reject(where, "tracking.maxWindowPx", "must be finite and >= tracking.windowPx", t.maxWindowPx);
   }
-  if (!std::isfinite(t.maxDescriptorDistance) || t.maxDescriptorDistance <= 0.0) {
+  if (!detail::isPositiveFinite(t.maxDescriptorDistance)) {
     reject(where, "tracking.maxDescriptorDistance", "must be finite and > 0", t.maxDescriptorDistance);
   }
   if (t.minInliers < 1) {
@@ -95,13 +97,13 @@ void validateRefine(const char *where, const std::string &prefix, const RefineOp
   if (r.maxIterations < 1 || r.maxIterations > 100) {
     reject(where, field("maxIterations").c_str(), "must be in [1, 100]", r.maxIterations);
   }
-  if (!std::isfinite(r.convergencePx) || r.convergencePx <= 0.0) {
+  if (!detail::isPositiveFinite(r.convergencePx)) {
     reject(where, field("convergencePx").c_str(), "must be finite and > 0 px", r.convergencePx);
   }
   if (!std::isfinite(r.minCorrelation) || r.minCorrelation < -1.0 || r.minCorrelation > 1.0) {
     reject(where, field("minCorrelation").c_str(), "must be in [-1, 1]", r.minCorrelation);
   }
-  if (!std::isfinite(r.maxShiftPx) || r.maxShiftPx <= 0.0) {
+  if (!detail::isPositiveFinite(r.maxShiftPx)) {
     reject(where, field("maxShiftPx").c_str(), "must be finite and > 0 px", r.maxShiftPx);
   }
   if (!std::isfinite(r.maxScaleChange) || r.maxScaleChange <= 0.0 || r.maxScaleChange >= 1.0) {
@@ -110,7 +112,7 @@ void validateRefine(const char *where, const std::string &prefix, const RefineOp
   if (!std::isfinite(r.minGradient) || r.minGradient < 0.0) {
     reject(where, field("minGradient").c_str(), "must be finite and >= 0 grey levels/px", r.minGradient);
   }
-  if (!std::isfinite(r.maxPositionSigmaPx) || r.maxPositionSigmaPx <= 0.0) {
+  if (!detail::isPositiveFinite(r.maxPositionSigmaPx)) {
     reject(where, field("maxPositionSigmaPx").c_str(), "must be finite and > 0 px", r.maxPositionSigmaPx);
   }
 }
@@ -130,7 +132,7 @@ void validate(const MatchOptions &o)
   if (o.geometry != Geometry::None && o.geometry != Geometry::Homography && o.geometry != Geometry::Fundamental) {
     reject(where, "geometry", "must be None, Homography or Fundamental", static_cast<double>(o.geometry));
   }
-  if (!std::isfinite(o.ransacThresholdPx) || o.ransacThresholdPx <= 0.0) {
+  if (!detail::isPositiveFinite(o.ransacThresholdPx)) {
     reject(where, "ransacThresholdPx", "must be finite and > 0 px", o.ransacThresholdPx);
   }
   if (!std::isfinite(o.ransacConfidence) || o.ransacConfidence <= 0.0 || o.ransacConfidence >= 1.0) {

@@ -13,6 +13,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
@@ -267,8 +269,8 @@ inline bool inside(double u, double v, double lo, double hiU, double hiV)
 // wraps into (−π, π]
 double wrapPi(double a)
 {
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
+  a = std::remainder(a, 2.0 * detail::kPi);
+  return a <= -detail::kPi ? a + 2.0 * detail::kPi : a;
 }
 
 // the steps of PatchRefiner::refineWith(), below: one patch's layout, H0, the Gauss–Newton loop, the checks
@@ -616,7 +618,7 @@ PatchGuess guessFromHomography(const cv::Matx33d &H, const cv::Point2d &xr)
 PatchGuess guessFromKeypoints(const cv::KeyPoint &reference, const cv::KeyPoint &current)
 {
   const double s = static_cast<double>(current.size) / static_cast<double>(reference.size);
-  const double theta = (static_cast<double>(current.angle) - static_cast<double>(reference.angle)) * M_PI / 180.0;
+  const double theta = detail::radians(static_cast<double>(current.angle) - static_cast<double>(reference.angle));
   const double cs = s * std::cos(theta);
   const double sn = s * std::sin(theta);
   PatchGuess g;

@@ -5,13 +5,15 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::perception
 {
 
 // counting sort of the points by cell; every buffer keeps its capacity between builds
 void PointGrid::build(const std::vector<cv::Point2f> &points, const cv::Size &area, float cellPx)
 {
-  if (area.width <= 0 || area.height <= 0 || !(cellPx > 0.0f) || !std::isfinite(cellPx)) {
+  if (area.width <= 0 || area.height <= 0 || !detail::isPositiveFinite(cellPx)) {
     throw Exception(Exception::Code::InvalidArgument,
                     "PointGrid::build: need a non-empty area and a cell > 0 px, got " + std::to_string(cellPx) + " px");
   }

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <string>
 
+#include "Numeric.h"
+
 namespace siftvs::sim
 {
 namespace
@@ -37,7 +39,7 @@ vpCameraParameters cameraParameters(double fovyDeg, int width, int height)
                     "siftvs::sim::cameraParameters: need width, height > 0 and 0 < fovy < 180 deg, got " +
                         std::to_string(width) + "x" + std::to_string(height) + ", fovy " + std::to_string(fovyDeg));
   }
-  const double f = 0.5 * height / std::tan(0.5 * fovyDeg * M_PI / 180.0);
+  const double f = 0.5 * height / std::tan(detail::radians(0.5 * fovyDeg));
   return vpCameraParameters(f, f, 0.5 * (width - 1), 0.5 * (height - 1));
 }
 

@@ -8,6 +8,8 @@
 
 #include "CameraModel.h"
 
+#include "Numeric.h"
+
 namespace siftvs::sim
 {
 
@@ -39,7 +41,7 @@ void FreeCamera::setPose(const vpHomogeneousMatrix &wMc)
 // vpSimulatorCamera::setVelocity(CAMERA_FRAME): saturate, then right-multiply the exponential map.
 void FreeCamera::applyTwist(const vpColVector &v_c, double dt)
 {
-  if (v_c.size() != 6 || !(dt > 0.0) || !std::isfinite(dt)) {
+  if (v_c.size() != 6 || !detail::isPositiveFinite(dt)) {
     throw Exception(Exception::Code::InvalidArgument,
                     "siftvs::sim::FreeCamera::applyTwist: need a 6-vector and dt > 0");
   }

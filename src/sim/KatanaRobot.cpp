@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "Numeric.h"
+
 namespace siftvs::sim
 {
 
@@ -72,7 +74,7 @@ control::RobotStatus KatanaRobot::moveTo(const vpHomogeneousMatrix &wMc)
   if (ik.translationError > kReachTranslation || ik.rotationError > kReachRotation) {
     return {control::RobotStop::Unreachable, "the Katana cannot reach this camera pose (residual " +
                                                  std::to_string(1e3 * ik.translationError) + " mm, " +
-                                                 std::to_string(ik.rotationError * 180.0 / M_PI) + " deg)"};
+                                                 std::to_string(detail::degrees(ik.rotationError)) + " deg)"};
   }
   return {};
 }

@@ -11,6 +11,8 @@
 #include "ModelPaths.h"
 #include "Texture.h"
 
+#include "Numeric.h"
+
 namespace siftvs::sim
 {
 namespace
@@ -132,11 +134,11 @@ SceneSetup::SceneSetup(const SceneSpec &spec) : m_spec(spec)
 // intensity and azimuth of every light, from the scene's own values
 void SceneSetup::setLightChange(double intensity, double azimuthDeg)
 {
-  if (!(intensity > 0.0) || !std::isfinite(intensity) || !std::isfinite(azimuthDeg)) {
+  if (!detail::isPositiveFinite(intensity) || !std::isfinite(azimuthDeg)) {
     throw Exception(Exception::Code::InvalidArgument, "light change: the intensity must be > 0 and finite");
   }
   mjModel *m = m_model->model();
-  const double c = std::cos(azimuthDeg * M_PI / 180.0), s = std::sin(azimuthDeg * M_PI / 180.0);
+  const double c = std::cos(detail::radians(azimuthDeg)), s = std::sin(detail::radians(azimuthDeg));
   for (int l = 0; l < m->nlight; ++l) {
     for (int i = 0; i < 3; ++i) {
       m->light_diffuse[3 * l + i] = static_cast<float>(intensity * m_lightDiffuse[3 * static_cast<std::size_t>(l) + i]);

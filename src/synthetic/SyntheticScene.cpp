@@ -8,6 +8,8 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs::synthetic
 {
 namespace
@@ -43,8 +45,8 @@ SyntheticScene::SyntheticScene(const Options &options)
   std::uniform_real_distribution<double> ux(options.centreX - options.halfWidth, options.centreX + options.halfWidth);
   std::uniform_real_distribution<double> uy(options.centreY - options.halfHeight, options.centreY + options.halfHeight);
   std::uniform_real_distribution<double> logSize(std::log(options.minSize), std::log(options.maxSize));
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  const double k = M_PI / options.halfWidth; // one bump across the half width
+  std::uniform_real_distribution<double> angle(-detail::kPi, detail::kPi);
+  const double k = detail::kPi / options.halfWidth; // one bump across the half width
   for (std::size_t i = 0; i < options.count; ++i) {
     const double x = ux(rng);
     const double y = uy(rng);
@@ -161,7 +163,7 @@ void SyntheticScene::correspondences(const vpHomogeneousMatrix &cMo, const vpHom
     c.current.x += noise.position * gauss(*rng);
     c.current.y += noise.position * gauss(*rng);
     c.current.scale *= std::max(0.05, 1.0 + noise.relativeScale * gauss(*rng));
-    c.current.angle = std::remainder(c.current.angle + noise.angle * gauss(*rng), 2.0 * M_PI);
+    c.current.angle = std::remainder(c.current.angle + noise.angle * gauss(*rng), 2.0 * detail::kPi);
   }
 }
 
