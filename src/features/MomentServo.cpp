@@ -65,6 +65,10 @@ struct FeatureSet
 };
 
 
+// the name in MomentServo's error messages
+constexpr const char *kWho = "MomentServo";
+
+
 // the current (or desired) feature of a set that a row reads
 const SiftFeature &featureOf(const FeatureSet &set, FeatureKind kind, bool desired)
 {
@@ -105,12 +109,21 @@ public:
   const FeatureRow &row(unsigned int k) const;
   std::vector<std::string> featureNames() const;
 
+  // the square interaction block of the controlled axes and a vector over them (at most 6, on the stack)
+  using ControlledBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+  using ControlledVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
   // depth plane for this call
   PlaneDepth depthFor(const Correspondences &correspondences);
+  // computeControlLaw()'s steps
+  void buildFeatures(FeatureSet &f, const Correspondences &used, const PlaneDepth &depth) const;
+  void stackRows(const FeatureSet &f, Eigen::Matrix<double, 6, 1> &e, Eigen::Matrix<double, 6, 6> &L,
+                 ControlledBlock &Lc) const;
+  ControlledVector controlledTwist(const ControlledBlock &Lc, const ControlledVector &e) const;
+  void commit(const Eigen::Matrix<double, 6, 1> &e, const Eigen::Matrix<double, 6, 6> &L, const Twist &v,
+              bool saturated, const PlaneDepth &depth);
   // the one-to-one controller's twist on the controlled axes from the square L and the error
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>
-  oneToOneTwist(const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> &Lc,
-                const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> &e) const;
+  ControlledVector oneToOneTwist(const ControlledBlock &Lc, const ControlledVector &e) const;
 
   Scheme m_scheme;
   Controller m_controller;
@@ -341,31 +354,60 @@ std::vector<std::string> MomentServo::Impl::featureNames() const
 }
 
 
-// features, stacked error and interaction, then the twist
+// features, stacked error and interaction, then the twist; the state changes only once nothing can throw
 const vpColVector &MomentServo::Impl::computeControlLaw(const Correspondences &correspondences)
 {
-  const char *who = "MomentServo";
   const auto start = std::chrono::steady_clock::now();
   const Correspondences &used = m_rejectOutliers ? m_rejection.filter(correspondences) : correspondences;
-  checkCount(used, minimumCorrespondences(m_scheme), who); // the values are checked once, in build()
+  checkCount(used, minimumCorrespondences(m_scheme), kWho); // the values are checked once, in build()
   const PlaneDepth depth = depthFor(used);
   FeatureSet &f = m_sets[1 - m_committed]; // committed below only if nothing throws
-  f.aligned.build(used, depth);
-  checkSpread(f.aligned, FeatureLineDistortion::kDefaultMinEigenRatio, who);
+  buildFeatures(f, used, depth);
 
+  Eigen::Matrix<double, 6, 1> e;
+  Eigen::Matrix<double, 6, 6> L;
+  ControlledBlock Lc(m_dimension, m_dimension);
+  stackRows(f, e, L, Lc);
+  const auto featuresDone = std::chrono::steady_clock::now();
+  if (!Lc.allFinite() || !e.allFinite()) {
+    throw Exception(Exception::Code::InvalidValue, std::string(kWho) + ": non-finite error or interaction matrix");
+  }
+  const ControlledVector vc = controlledTwist(Lc, e.head(m_dimension));
+  Twist v = Twist::Zero();
+  for (unsigned int k = 0; k < m_dimension; ++k) {
+    v[row(k).axis] = vc[k];
+  }
+  const double factor = saturateTwist(v, m_maxLinear, m_maxAngular); // direction kept; throws on NaN
+
+  commit(e, L, v, factor < 1.0, depth); // nothing below throws
+  const auto done = std::chrono::steady_clock::now();
+  m_featuresMs = std::chrono::duration<double, std::milli>(featuresDone - start).count();
+  m_controlMs = std::chrono::duration<double, std::milli>(done - featuresDone).count();
+  return m_twist;
+}
+
+
+// the aligned correspondences and every feature of the scheme, current and desired
+void MomentServo::Impl::buildFeatures(FeatureSet &f, const Correspondences &used, const PlaneDepth &depth) const
+{
+  f.aligned.build(used, depth);
+  checkSpread(f.aligned, FeatureLineDistortion::kDefaultMinEigenRatio, kWho);
   f.centroid.buildFrom(f.aligned, f.centroidStar);
   f.scale.buildFrom(f.aligned, f.scaleStar);
   f.orientation.buildFrom(f.aligned, f.orientationStar);
-  const bool six = isSixDof(m_scheme);
-  if (six) {
+  if (isSixDof(m_scheme)) {
     f.distortion.buildFrom(f.aligned, f.distortionStar);
   }
+}
 
-  // error and interaction rows from the row table; Lc: the square block of the controlled axes
+
+// error and interaction rows from the row table; Lc: the square block of the controlled axes
+void MomentServo::Impl::stackRows(const FeatureSet &f, Eigen::Matrix<double, 6, 1> &e, Eigen::Matrix<double, 6, 6> &L,
+                                  ControlledBlock &Lc) const
+{
   const unsigned int d = m_dimension;
-  Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> Lc(d, d);
+  e.setZero();
+  L.setZero();
   for (unsigned int k = 0; k < d; ++k) {
     const FeatureRow &r = row(k);
     const SiftFeature &current = featureOf(f, r.feature, false);
@@ -376,49 +418,44 @@ const vpColVector &MomentServo::Impl::computeControlLaw(const Correspondences &c
   for (unsigned int j = 0; j < d; ++j) {
     Lc.col(j) = L.col(row(j).axis).head(d);
   }
-  const auto featuresDone = std::chrono::steady_clock::now();
-  if (!Lc.allFinite() || !e.allFinite()) {
-    throw Exception(Exception::Code::InvalidValue, std::string(who) + ": non-finite error or interaction matrix");
-  }
+}
 
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> vc(d);
-  if (m_controller == Controller::FullInteraction) {
-    Eigen::JacobiSVD<decltype(Lc)> svd(Lc, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const auto &sv = svd.singularValues();
-    if (!(sv[d - 1] > kMinConditionRatio * sv[0])) {
-      throw Exception(Exception::Code::DegeneratePointSet,
-                      std::string(who) + ": the interaction matrix is singular (ratio of singular values " +
-                          std::to_string(sv[d - 1] / sv[0]) + ")");
-    }
-    vc = -m_lambda * svd.solve(m_featureGains.head(d).cwiseProduct(e.head(d)));
-  }
-  else {
-    vc = oneToOneTwist(Lc, e.head(d));
-  }
 
-  Twist v = Twist::Zero();
-  for (unsigned int k = 0; k < d; ++k) {
-    v[row(k).axis] = vc[k];
+// the full controller's -lambda Lc^+ G e (refusing a singular Lc), or the one-to-one controller's twist
+MomentServo::Impl::ControlledVector MomentServo::Impl::controlledTwist(const ControlledBlock &Lc,
+                                                                       const ControlledVector &e) const
+{
+  if (m_controller != Controller::FullInteraction) {
+    return oneToOneTwist(Lc, e);
   }
-  const double factor = saturateTwist(v, m_maxLinear, m_maxAngular); // direction kept; throws on NaN
+  const unsigned int d = m_dimension;
+  Eigen::JacobiSVD<ControlledBlock> svd(Lc, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto &sv = svd.singularValues();
+  if (!(sv[d - 1] > kMinConditionRatio * sv[0])) {
+    throw Exception(Exception::Code::DegeneratePointSet,
+                    std::string(kWho) + ": the interaction matrix is singular (ratio of singular values " +
+                        std::to_string(sv[d - 1] / sv[0]) + ")");
+  }
+  return -m_lambda * svd.solve(m_featureGains.head(d).cwiseProduct(e));
+}
 
-  // commit: nothing below throws
+
+// the iteration's results become the state
+void MomentServo::Impl::commit(const Eigen::Matrix<double, 6, 1> &e, const Eigen::Matrix<double, 6, 6> &L,
+                               const Twist &v, bool saturated, const PlaneDepth &depth)
+{
   m_committed = 1 - m_committed;
   m_L = L;
-  for (unsigned int k = 0; k < d; ++k) {
+  for (unsigned int k = 0; k < m_dimension; ++k) {
     m_errorOut[k] = e[k];
   }
   for (unsigned int k = 0; k < 6; ++k) {
     m_twist[k] = v[k];
   }
-  m_saturated = factor < 1.0;
+  m_saturated = saturated;
   m_lastDepth = 1.0 / depth.C;
   m_lastPlane = depth;
   m_lastRejected = m_rejectOutliers ? m_rejection.rejected() : 0;
-  const auto done = std::chrono::steady_clock::now();
-  m_featuresMs = std::chrono::duration<double, std::milli>(featuresDone - start).count();
-  m_controlMs = std::chrono::duration<double, std::milli>(done - featuresDone).count();
-  return m_twist;
 }
 
 
