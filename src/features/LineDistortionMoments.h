@@ -15,6 +15,7 @@
 
 #include "KeypointKinematics.h"
 #include "LineDistortionPairSelection.h"
+#include "LineDistortionPairs.h"
 
 namespace siftvs
 {
@@ -85,6 +86,14 @@ public:
   const LineDistortionPairSelection &pairs() const { return m_pairs; }
 
 private:
+  //! Input index of the point at position \p r of the pair loop's arrays.
+  static std::size_t sourceIndex(const LineDistortionPairSelection &pairs, Eigen::Index r, Eigen::Index n);
+  //! Fills the point arrays (\p padded entries: n and the ring's wrapped copies) and zeroes the gradients.
+  void layOutPoints(const AlignedCorrespondences &aligned, const LineDistortionPairSelection &pairs,
+                    Eigen::Index padded);
+  //! The pair sums and gradients over the pairs of \p pairs (\p wrap: the ring's k, else 0).
+  detail::PairSums accumulateSelected(const LineDistortionPairSelection &pairs, Eigen::Index n, Eigen::Index wrap);
+
   std::size_t m_pairsPerKeypoint = kDefaultPairsPerKeypoint;
   LineDistortionPairSelection m_pairs;        // committed with the values
   LineDistortionPairSelection m_pairsScratch; // selected into, swapped in on success

@@ -1,7 +1,9 @@
 // The line-distortion pair loop with AVX2 + FMA, chosen at run time (LineDistortionMoments.cpp).
 // Only compiler builtins and vector-extension arithmetic are used, under a function-level target
 // attribute: no inline library function gets instantiated with AVX code here, so the linker can
-// never hand an AVX instantiation to a caller on a CPU without it.
+// never hand an AVX instantiation to a caller on a CPU without it. The steps shared with the
+// portable kernel (LineDistortionPairs.h: the gradient update, the scalar tail) are always inlined
+// into this kernel, so they too compile with its target only inside it.
 #include "LineDistortionPairs.h"
 
 namespace siftvs::detail
@@ -21,14 +23,44 @@ __attribute__((target("avx2,fma"))) inline Vec4 load(const double *p)
   return *reinterpret_cast<const Vec4Unaligned *>(p);
 }
 
-// adds v to the 4 doubles at p
-__attribute__((target("avx2,fma"))) inline void addTo(double *p, Vec4 v)
+// Ops of a packet of 4 pairs (LineDistortionPairs.h): plain vector arithmetic, which the compiler
+// contracts to FMA once inlined into the kernel
+struct PacketOps
 {
-  *reinterpret_cast<Vec4Unaligned *>(p) = *reinterpret_cast<const Vec4Unaligned *>(p) + v;
-}
+  [[gnu::always_inline]] static void addProduct(Vec4 &acc, const Vec4 &a, const Vec4 &b) { acc += a * b; }
+  [[gnu::always_inline]] static void addTo(double *p, const Vec4 &v)
+  {
+    *reinterpret_cast<Vec4Unaligned *>(p) = *reinterpret_cast<const Vec4Unaligned *>(p) + v;
+  }
+  [[gnu::always_inline]] static void addProductTo(double *p, const Vec4 &a, const Vec4 &b) { addTo(p, a * b); }
+  [[gnu::always_inline]] static double sum(const Vec4 &v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+};
 
-// horizontal sum
-__attribute__((target("avx2,fma"))) inline double sum(Vec4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+// The 4 pairs (i, j..j+3), i the row point pi: their six sums into sums[6], their gradients at j
+// and their row terms into row[6] (the shared update); the vector form of scalarPairTerms.
+__attribute__((target("avx2,fma"), always_inline)) inline void
+accumulatePacket(const RowPoint &pi, long j, const double *px, const double *py, const double *qx, const double *qy,
+                 const PairGradients &g, Vec4 *sums, Vec4 *row)
+{
+  const Vec4 tiny = {kMinLength, kMinLength, kMinLength, kMinLength}; // coincident pairs: u = 0
+  const Vec4 one = {1.0, 1.0, 1.0, 1.0};
+  const Vec4 qxj = load(qx + j), qyj = load(qy + j);
+  const Vec4 dx = load(px + j) - pi.px, dy = load(py + j) - pi.py;
+  const Vec4 dqx = qxj - pi.qx, dqy = qyj - pi.qy;
+  const Vec4 len = __builtin_ia32_sqrtpd256(dx * dx + dy * dy);
+  const Vec4 lenD = __builtin_ia32_sqrtpd256(dqx * dqx + dqy * dqy);
+  const Vec4 cA = -(qyj + pi.qy), cB = -(qxj + pi.qx);
+  sums[0] += len;
+  sums[1] += cA * len;
+  sums[2] += cB * len;
+  sums[3] += lenD;
+  sums[4] += cA * lenD;
+  sums[5] += cB * lenD;
+  const Vec4 inv = one / __builtin_ia32_maxpd256(len, tiny);
+  const Vec4 ux = dx * inv, uy = dy * inv;
+  addPairGradients<PacketOps>(g, j, cA, cB, ux, uy, row);
+}
 
 } // namespace
 
@@ -41,87 +73,31 @@ bool haveAvx2Fma()
 }
 
 
-// row i against j = i+1..min(i+band, count-1), 4 pairs per step, scalar tail
+// row i against j = i+1..min(i+band, count-1): 4 pairs per step, then the shared scalar tail; the
+// row's gradient totals go to point i
 __attribute__((target("avx2,fma"))) void accumulatePairsAvx2(long rows, long count, long band, const double *px,
                                                              const double *py, const double *qx, const double *qy,
                                                              PairGradients g, PairSums &out)
 {
-  const Vec4 zero = {0.0, 0.0, 0.0, 0.0};
-  const Vec4 tiny = {2.2250738585072014e-308, 2.2250738585072014e-308, 2.2250738585072014e-308,
-                     2.2250738585072014e-308}; // DBL_MIN: coincident pairs get u = 0 without a branch
-  const Vec4 one = {1.0, 1.0, 1.0, 1.0};
-  Vec4 sL = zero, sA = zero, sB = zero, sLd = zero, sAd = zero, sBd = zero;
+  Vec4 sums[6] = {};
   double tail[6] = {0, 0, 0, 0, 0, 0};
   for (long i = 0; i < rows; ++i) {
-    const double pxi = px[i], pyi = py[i], qxi = qx[i], qyi = qy[i];
-    const long n = band < count - i ? i + band + 1 : count; // end of row i
-    Vec4 rAx = zero, rAy = zero, rBx = zero, rBy = zero, rLx = zero, rLy = zero;
-    double t[6] = {0, 0, 0, 0, 0, 0};
+    const long n = rowEnd(i, count, band);
+    const RowPoint pi{px[i], py[i], qx[i], qy[i]};
+    Vec4 row[6] = {};
+    double rowTail[6] = {0, 0, 0, 0, 0, 0};
     long j = i + 1;
     for (; j + 4 <= n; j += 4) {
-      const Vec4 qxj = load(qx + j), qyj = load(qy + j);
-      const Vec4 dx = load(px + j) - pxi, dy = load(py + j) - pyi;
-      const Vec4 dqx = qxj - qxi, dqy = qyj - qyi;
-      const Vec4 len = __builtin_ia32_sqrtpd256(dx * dx + dy * dy);
-      const Vec4 lenD = __builtin_ia32_sqrtpd256(dqx * dqx + dqy * dqy);
-      const Vec4 cA = -(qyj + qyi), cB = -(qxj + qxi);
-      sL += len;
-      sA += cA * len;
-      sB += cB * len;
-      sLd += lenD;
-      sAd += cA * lenD;
-      sBd += cB * lenD;
-      const Vec4 inv = one / __builtin_ia32_maxpd256(len, tiny);
-      const Vec4 ux = dx * inv, uy = dy * inv;
-      addTo(g.ax + j, cA * ux);
-      addTo(g.ay + j, cA * uy);
-      addTo(g.bx + j, cB * ux);
-      addTo(g.by + j, cB * uy);
-      addTo(g.lx + j, ux);
-      addTo(g.ly + j, uy);
-      rAx += cA * ux;
-      rAy += cA * uy;
-      rBx += cB * ux;
-      rBy += cB * uy;
-      rLx += ux;
-      rLy += uy;
+      accumulatePacket(pi, j, px, py, qx, qy, g, sums, row);
     }
-    for (; j < n; ++j) {
-      const double dx = px[j] - pxi, dy = py[j] - pyi;
-      const double dqx = qx[j] - qxi, dqy = qy[j] - qyi;
-      const double len = __builtin_sqrt(dx * dx + dy * dy);
-      const double lenD = __builtin_sqrt(dqx * dqx + dqy * dqy);
-      const double cA = -(qy[j] + qyi), cB = -(qx[j] + qxi);
-      tail[0] += len;
-      tail[1] += cA * len;
-      tail[2] += cB * len;
-      tail[3] += lenD;
-      tail[4] += cA * lenD;
-      tail[5] += cB * lenD;
-      const double inv = 1.0 / (len > 2.2250738585072014e-308 ? len : 2.2250738585072014e-308);
-      const double ux = dx * inv, uy = dy * inv;
-      g.ax[j] += cA * ux;
-      g.ay[j] += cA * uy;
-      g.bx[j] += cB * ux;
-      g.by[j] += cB * uy;
-      g.lx[j] += ux;
-      g.ly[j] += uy;
-      t[0] += cA * ux;
-      t[1] += cA * uy;
-      t[2] += cB * ux;
-      t[3] += cB * uy;
-      t[4] += ux;
-      t[5] += uy;
-    }
-    g.ax[i] -= sum(rAx) + t[0];
-    g.ay[i] -= sum(rAy) + t[1];
-    g.bx[i] -= sum(rBx) + t[2];
-    g.by[i] -= sum(rBy) + t[3];
-    g.lx[i] -= sum(rLx) + t[4];
-    g.ly[i] -= sum(rLy) + t[5];
+    accumulateRowTail<FusedScalarOps>(pi, j, n, px, py, qx, qy, g, tail, rowTail);
+    double total[6];
+    totalsOf<PacketOps>(row, rowTail, total);
+    subtractRow(g, i, total);
   }
-  out = PairSums{sum(sL) + tail[0],  sum(sA) + tail[1],  sum(sB) + tail[2],
-                 sum(sLd) + tail[3], sum(sAd) + tail[4], sum(sBd) + tail[5]};
+  double total[6];
+  totalsOf<PacketOps>(sums, tail, total);
+  out = PairSums{total[0], total[1], total[2], total[3], total[4], total[5]};
 }
 
 #else
