@@ -51,6 +51,74 @@ constexpr unsigned int kMaxBucketBits = 24;
 // buckets up to this size are insertion-sorted, larger ones std::sort-ed
 constexpr std::uint32_t kInsertionSortMax = 16;
 
+
+// at G = 2k+1 groups the ring holds every pair; below it, it would hold some twice
+bool ringCoversAll(std::size_t k, std::size_t groups)
+{
+  return k == LineDistortionPairSelection::kAllPairs || k >= groups || groups <= 2 * k + 1;
+}
+
+
+// The strict total order of the keys: distinct keypoints by key then bits; the index only orders
+// bit-identical ones, whose order does not matter (they form one group). Any correct sort gives
+// this order.
+template <typename Desired>
+struct KeyBefore
+{
+  const Desired &desired;
+
+  template <typename Key>
+  bool operator()(const Key &a, const Key &b) const
+  {
+    if (a.hash != b.hash) {
+      return a.hash < b.hash;
+    }
+    const SiftPoint &p = desired(a.index), &q = desired(b.index);
+    if (!sameBits(p, q)) {
+      return bitsBefore(p, q);
+    }
+    return a.index < b.index;
+  }
+};
+
+
+// the counting pass's bucket bits: about one bucket per key (2^bits >= n), at most kMaxBucketBits
+unsigned int bucketBits(std::size_t n)
+{
+  unsigned int bits = 1;
+  while (bits < kMaxBucketBits && (std::size_t{1} << bits) < n) {
+    ++bits;
+  }
+  return bits;
+}
+
+
+// bucket counts -> bucket starts (an exclusive prefix sum, in place)
+void countsToStarts(std::vector<std::uint32_t> &buckets)
+{
+  std::uint32_t start = 0;
+  for (std::uint32_t &c : buckets) {
+    const std::uint32_t size = c;
+    c = start;
+    start += size;
+  }
+}
+
+
+// insertion sort of [first, last): the buckets of a few keys
+template <typename Iterator, typename Before>
+void insertionSort(Iterator first, Iterator last, const Before &before)
+{
+  for (auto it = first + (first != last); it < last; ++it) {
+    const auto key = *it;
+    auto hole = it;
+    for (; hole != first && before(key, *(hole - 1)); --hole) {
+      *hole = *(hole - 1);
+    }
+    *hole = key;
+  }
+}
+
 } // namespace
 
 
@@ -97,79 +165,55 @@ std::size_t LineDistortionPairSelection::pairCount() const
 }
 
 
-// sort by key, group equal keypoints, then all pairs, the ring, or the group ring as a list
+// O(n) expected: the keys are uniform, so a counting pass on their top bits into about n buckets
+// leaves about one key per bucket to sort. Kept over std::sort with KeyBefore (the same order, so the
+// same selection): std::sort's O(n log n) compares of random keys are branches mispredicted about
+// half the time, and select() took 1.3x (n = 1000), 1.8x (5000) and 3x (20000) as long with it.
+// Leaves the keys in m_keys in the order of KeyBefore.
 template <typename Desired>
-void LineDistortionPairSelection::selectFrom(std::size_t n, const Desired &desired, std::size_t pairsPerKeypoint)
+void LineDistortionPairSelection::sortKeys(std::size_t n, const Desired &desired)
 {
-  if (n > std::numeric_limits<std::uint32_t>::max()) {
-    throw Exception(Exception::Code::InvalidArgument, "LineDistortionPairSelection: more than 2^32 correspondences");
-  }
-  const std::size_t k = pairsPerKeypoint;
-  // at G = 2k+1 groups the ring holds every pair; below it, it would hold some twice
-  const auto ringCoversAll = [k](std::size_t groups) { return k == kAllPairs || k >= groups || groups <= 2 * k + 1; };
-  m_count = n;
-  m_offsets = 0;
-  m_pairs.clear();
-  m_kind = Kind::AllPairs;
-  if (ringCoversAll(n)) {
-    return;
-  }
-
-  // a strict total order: distinct keypoints by key then bits; the index only orders bit-identical
-  // ones, whose order does not matter below (they form one group). Any correct sort gives this order.
-  const auto before = [&](const Key &a, const Key &b) {
-    if (a.hash != b.hash) {
-      return a.hash < b.hash;
-    }
-    const SiftPoint &p = desired(a.index), &q = desired(b.index);
-    if (!sameBits(p, q)) {
-      return bitsBefore(p, q);
-    }
-    return a.index < b.index;
-  };
-  // O(n) expected: the keys are uniform, so a counting pass on their top bits into about n buckets
-  // leaves about one key per bucket to sort (a comparison sort cost 14x more at n = 5000 than at 1000)
-  unsigned int bits = 1;
-  while (bits < kMaxBucketBits && (std::size_t{1} << bits) < n) {
-    ++bits;
-  }
-  const std::size_t buckets = std::size_t{1} << bits;
+  const unsigned int bits = bucketBits(n);
   const unsigned int shift = 64u - bits;
   m_keys.resize(n);
   m_sorted.resize(n);
-  m_bucketEnds.assign(buckets, 0u);
+  m_bucketEnds.assign(std::size_t{1} << bits, 0u);
   for (std::size_t i = 0; i < n; ++i) {
     m_keys[i] = Key{keyOf(desired(i)), static_cast<std::uint32_t>(i)};
     ++m_bucketEnds[m_keys[i].hash >> shift];
   }
-  std::uint32_t start = 0; // bucket counts -> bucket starts
-  for (std::uint32_t &c : m_bucketEnds) {
-    const std::uint32_t size = c;
-    c = start;
-    start += size;
-  }
+  countsToStarts(m_bucketEnds);
   for (const Key &key : m_keys) { // stable scatter; afterwards m_bucketEnds[b] is the end of bucket b
     m_sorted[m_bucketEnds[key.hash >> shift]++] = key;
   }
+  sortBuckets(KeyBefore<Desired>{desired});
+  std::swap(m_keys, m_sorted);
+}
+
+
+// each bucket of m_sorted in key order: an insertion sort of its few keys, std::sort for a bucket
+// of many (many equal top bits: duplicated keypoints)
+template <typename Before>
+void LineDistortionPairSelection::sortBuckets(const Before &before)
+{
   std::uint32_t bucketBegin = 0;
   for (std::uint32_t bucketEnd : m_bucketEnds) {
     const auto first = m_sorted.begin() + bucketBegin, last = m_sorted.begin() + bucketEnd;
     if (bucketEnd - bucketBegin > kInsertionSortMax) {
-      std::sort(first, last, before); // many equal top bits: duplicated keypoints
+      std::sort(first, last, before);
     }
     else {
-      for (auto it = first + (first != last); it < last; ++it) { // insertion sort of a few keys
-        const Key key = *it;
-        auto hole = it;
-        for (; hole != first && before(key, *(hole - 1)); --hole) {
-          *hole = *(hole - 1);
-        }
-        *hole = key;
-      }
+      insertionSort(first, last, before);
     }
     bucketBegin = bucketEnd;
   }
-  std::swap(m_keys, m_sorted);
+}
+
+
+// the ring order from the sorted keys, and where each group of bit-identical keypoints starts
+template <typename Desired>
+void LineDistortionPairSelection::groupRing(std::size_t n, const Desired &desired)
+{
   m_order.resize(n);
   m_groupStarts.clear();
   for (std::size_t r = 0; r < n; ++r) {
@@ -178,19 +222,15 @@ void LineDistortionPairSelection::selectFrom(std::size_t n, const Desired &desir
       m_groupStarts.push_back(static_cast<std::uint32_t>(r));
     }
   }
-  const std::size_t groups = m_groupStarts.size();
-  if (groups == n) {
-    m_kind = Kind::Ring;
-    m_offsets = k;
-    return;
-  }
-  if (ringCoversAll(groups)) {
-    return;
-  }
+}
 
-  // duplicates: the ring over groups, every member of a group paired with every member of the
-  // same group and of its k successor groups
-  m_groupStarts.push_back(static_cast<std::uint32_t>(n));
+
+// duplicates: the ring over groups, every member of a group paired with every member of the
+// same group and of its k successor groups
+void LineDistortionPairSelection::listGroupRingPairs(std::size_t k)
+{
+  const std::size_t groups = m_groupStarts.size();
+  m_groupStarts.push_back(static_cast<std::uint32_t>(m_count));
   for (std::size_t a = 0; a < groups; ++a) {
     const std::uint32_t aBegin = m_groupStarts[a], aEnd = m_groupStarts[a + 1];
     for (std::uint32_t s = aBegin; s < aEnd; ++s) {
@@ -208,6 +248,35 @@ void LineDistortionPairSelection::selectFrom(std::size_t n, const Desired &desir
     }
   }
   m_kind = Kind::List;
+}
+
+
+// sort by key, group equal keypoints, then all pairs, the ring, or the group ring as a list
+template <typename Desired>
+void LineDistortionPairSelection::selectFrom(std::size_t n, const Desired &desired, std::size_t pairsPerKeypoint)
+{
+  if (n > std::numeric_limits<std::uint32_t>::max()) {
+    throw Exception(Exception::Code::InvalidArgument, "LineDistortionPairSelection: more than 2^32 correspondences");
+  }
+  const std::size_t k = pairsPerKeypoint;
+  m_count = n;
+  m_offsets = 0;
+  m_pairs.clear();
+  m_kind = Kind::AllPairs;
+  if (ringCoversAll(k, n)) {
+    return;
+  }
+  sortKeys(n, desired);
+  groupRing(n, desired);
+  const std::size_t groups = m_groupStarts.size();
+  if (groups == n) {
+    m_kind = Kind::Ring;
+    m_offsets = k;
+    return;
+  }
+  if (!ringCoversAll(k, groups)) {
+    listGroupRingPairs(k);
+  }
 }
 
 } // namespace siftvs

@@ -122,6 +122,17 @@ private:
   //! The rule, on n desired keypoints read through \p desired(i).
   template <typename Desired>
   void selectFrom(std::size_t n, const Desired &desired, std::size_t pairsPerKeypoint);
+  //! Step 1: m_keys sorted by key (the counting pass, then each bucket sorted).
+  template <typename Desired>
+  void sortKeys(std::size_t n, const Desired &desired);
+  //! The buckets of m_sorted (ends in m_bucketEnds) each sorted by \p before.
+  template <typename Before>
+  void sortBuckets(const Before &before);
+  //! Step 2: the ring order m_order and the group starts m_groupStarts from the sorted keys.
+  template <typename Desired>
+  void groupRing(std::size_t n, const Desired &desired);
+  //! Step 3 with duplicates: m_pairs, the pairs of the ring over groups with k successors (kind List).
+  void listGroupRingPairs(std::size_t k);
 
   struct Key
   {
