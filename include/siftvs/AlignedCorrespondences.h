@@ -80,6 +80,12 @@ public:
   const std::pair<double, double> &spread() const { return m_spread; }
 
 private:
+  //! build()'s second pass: the keypoints and inverse depths, the orientation error and its row.
+  void storeKeypoints(const Correspondences &correspondences, const PlaneDepth &depth, double circularDiff,
+                      double invN);
+  //! build()'s third pass: the de-rotated points and their interaction matrices.
+  void derotate();
+
   std::vector<Eigen::Vector2d> m_derotated;
   std::vector<Matrix26> m_derotatedL;
   std::vector<Eigen::Vector2d> m_desired;

@@ -74,17 +74,11 @@ void OutlierRejection::refineToAffine(const Correspondences &in)
 }
 
 
-// consensus, residuals, cut
-const Correspondences &OutlierRejection::filter(const Correspondences &in)
+// orientation change: median of the wrapped differences around their circular mean; log scale
+// ratio: median. Leaves the wrapped differences in m_orientation and the log ratios in m_logScale.
+void OutlierRejection::rotationAndScale(const Correspondences &in, Similarity &similarity)
 {
   const std::size_t n = in.size();
-  m_rejected = 0;
-  m_consensusLost = false;
-  if (n < 3 || !std::all_of(in.begin(), in.end(), valid)) {
-    m_kept = in;
-    return m_kept;
-  }
-  // orientation change: median of the wrapped differences around their circular mean
   double sx = 0.0, sy = 0.0;
   for (const Correspondence &c : in) {
     sx += std::cos(c.current.angle - c.desired.angle);
@@ -97,42 +91,74 @@ const Correspondences &OutlierRejection::filter(const Correspondences &in)
     m_orientation[i] = wrapAngle(in[i].current.angle - in[i].desired.angle - circular);
     m_logScale[i] = std::log(in[i].current.scale / in[i].desired.scale);
   }
-  const double delta = circular + median(m_orientation, m_scratch);
-  const double kappa = median(m_logScale, m_scratch);
+  similarity.delta = circular + median(m_orientation, m_scratch);
+  similarity.kappa = median(m_logScale, m_scratch);
+  similarity.s = std::exp(similarity.kappa);
+  similarity.cd = std::cos(similarity.delta);
+  similarity.sd = std::sin(similarity.delta);
+}
 
-  // the similarity p = s R(delta) p* + t, t from component-wise medians
-  const double s = std::exp(kappa), cd = std::cos(delta), sd = std::sin(delta);
-  const auto mapped = [&](const SiftPoint &p) {
-    return std::pair<double, double>{s * (cd * p.x - sd * p.y), s * (sd * p.x + cd * p.y)};
-  };
+
+// the similarity's translation t: the component-wise medians of p - s R(delta) p*
+void OutlierRejection::translation(const Correspondences &in, Similarity &similarity)
+{
+  const std::size_t n = in.size();
   m_position.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    m_position[i] = in[i].current.x - mapped(in[i].desired).first;
+    m_position[i] = in[i].current.x - similarity.mapped(in[i].desired).first;
   }
-  const double tx = median(m_position, m_scratch);
+  similarity.tx = median(m_position, m_scratch);
   for (std::size_t i = 0; i < n; ++i) {
-    m_position[i] = in[i].current.y - mapped(in[i].desired).second;
+    m_position[i] = in[i].current.y - similarity.mapped(in[i].desired).second;
   }
-  const double ty = median(m_position, m_scratch);
+  similarity.ty = median(m_position, m_scratch);
+}
 
-  // absolute residuals and their scales; positions refined from the similarity to an affine map
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto [mx, my] = mapped(in[i].desired);
-    m_position[i] = std::hypot(in[i].current.x - mx - tx, in[i].current.y - my - ty);
-    m_orientation[i] = std::abs(wrapAngle(in[i].current.angle - in[i].desired.angle - delta));
-    m_logScale[i] = std::abs(m_logScale[i] - kappa);
+
+// the three absolute residuals of each correspondence about the similarity
+void OutlierRejection::absoluteResiduals(const Correspondences &in, const Similarity &similarity)
+{
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto [mx, my] = similarity.mapped(in[i].desired);
+    m_position[i] = std::hypot(in[i].current.x - mx - similarity.tx, in[i].current.y - my - similarity.ty);
+    m_orientation[i] = std::abs(wrapAngle(in[i].current.angle - in[i].desired.angle - similarity.delta));
+    m_logScale[i] = std::abs(m_logScale[i] - similarity.kappa);
   }
-  refineToAffine(in);
+}
+
+
+// m_kept: the correspondences whose three residuals are all within kCutoff robust scales
+void OutlierRejection::keepWithinCut(const Correspondences &in)
+{
   const double so = scaleOf(m_orientation, kMinOrientationScale, m_scratch);
   const double ss = scaleOf(m_logScale, kMinLogScaleScale, m_scratch);
   const double sp = scaleOf(m_position, kMinPositionScale, m_scratch);
-
   m_kept.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < in.size(); ++i) {
     if (m_orientation[i] < kCutoff * so && m_logScale[i] < kCutoff * ss && m_position[i] < kCutoff * sp) {
       m_kept.push_back(in[i]);
     }
   }
+}
+
+
+// consensus (the similarity p = s R(delta) p* + t), residuals (positions refined from the
+// similarity to an affine map), cut; the whole set without consensus
+const Correspondences &OutlierRejection::filter(const Correspondences &in)
+{
+  const std::size_t n = in.size();
+  m_rejected = 0;
+  m_consensusLost = false;
+  if (n < 3 || !std::all_of(in.begin(), in.end(), valid)) {
+    m_kept = in;
+    return m_kept;
+  }
+  Similarity similarity;
+  rotationAndScale(in, similarity);
+  translation(in, similarity);
+  absoluteResiduals(in, similarity);
+  refineToAffine(in);
+  keepWithinCut(in);
   if (2 * m_kept.size() < n) { // no consensus: the medians have broken down
     m_kept = in;
     m_consensusLost = true;

@@ -9,6 +9,7 @@
 #define SIFTVS_SRC_FEATURES_OUTLIERREJECTION_H
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <siftvs/SiftPoint.h>
@@ -68,8 +69,27 @@ public:
   static constexpr int kAffineIterations = 3;
 
 private:
+  //! The consensus similarity p = s R(delta) p* + t (s = exp(kappa); cd, sd: cos and sin of delta).
+  struct Similarity
+  {
+    double delta = 0.0, kappa = 0.0, s = 1.0, cd = 1.0, sd = 0.0, tx = 0.0, ty = 0.0;
+    //! s R(delta) p, the similarity without its translation.
+    std::pair<double, double> mapped(const SiftPoint &p) const
+    {
+      return {s * (cd * p.x - sd * p.y), s * (sd * p.x + cd * p.y)};
+    }
+  };
+
+  //! The similarity's delta and kappa (medians), with s, cd, sd.
+  void rotationAndScale(const Correspondences &in, Similarity &similarity);
+  //! The similarity's translation (component-wise medians).
+  void translation(const Correspondences &in, Similarity &similarity);
+  //! The orientation, log-scale and position residuals about the similarity, absolute.
+  void absoluteResiduals(const Correspondences &in, const Similarity &similarity);
   //! Replaces the similarity's position residuals by those of a robust affine fit p = M p* + t.
   void refineToAffine(const Correspondences &in);
+  //! Fills m_kept with the correspondences within the cut.
+  void keepWithinCut(const Correspondences &in);
 
   Correspondences m_kept;
   std::vector<double> m_orientation, m_logScale, m_position, m_scratch;

@@ -32,6 +32,49 @@ double tukey(double u)
   return std::abs(t) < 1.0 ? (1.0 - t * t) * (1.0 - t * t) : 0.0;
 }
 
+
+// every scale positive and every position and scale ratio finite: otherwise left to the caller's validation
+bool fittable(const Correspondences &c)
+{
+  for (const Correspondence &k : c) {
+    if (!(k.current.scale > 0.0 && k.desired.scale > 0.0) || !std::isfinite(k.current.x) ||
+        !std::isfinite(k.current.y) || !std::isfinite(k.current.scale / k.desired.scale)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+
+// the weighted image spread must span both directions, as checkSpread asks of any set:
+// across a line of points, the slope of the plane comes from noise alone
+bool determinesPlane(const Eigen::Matrix3d &N)
+{
+  const double weight = N(2, 2);
+  if (!(weight >= ScaleDepthEstimator::kMinPlaneWeight)) {
+    return false;
+  }
+  const Eigen::Vector2d mean = N.block<2, 1>(0, 2) / weight;
+  const Eigen::Matrix2d spread = N.block<2, 2>(0, 0) / weight - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(spread, Eigen::EigenvaluesOnly);
+  const Eigen::Vector2d lambdas = eigen.eigenvalues();
+  return lambdas[0] > ScaleDepthEstimator::kMinPlaneSpreadRatio * lambdas[1]; // else (nearly) collinear
+}
+
+
+// every keypoint's depth from the plane p within [Z* / kMaxDepthRatio, kMaxDepthRatio Z*]
+bool depthsInRange(const Correspondences &c, double Zstar, const Eigen::Vector3d &p)
+{
+  for (const Correspondence &k : c) {
+    const double rho = p[0] * k.current.x + p[1] * k.current.y + p[2];
+    if (!(rho * Zstar > 1.0 / ScaleDepthEstimator::kMaxDepthRatio &&
+          rho * Zstar < ScaleDepthEstimator::kMaxDepthRatio)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 
@@ -56,62 +99,55 @@ PlaneDepth ScaleDepthEstimator::constant(const Correspondences &c, double Zstar)
 }
 
 
-// IRLS with Tukey weights on relative residuals, from the constant estimate
+// One reweighting: the relative residuals of the plane p, their robust scale, and the Tukey-weighted
+// normal equations N p = r of the next plane
+void ScaleDepthEstimator::weightedNormalEquations(const Correspondences &c, double Zstar, const Eigen::Vector3d &p,
+                                                  Eigen::Matrix3d &N, Eigen::Vector3d &r)
+{
+  const std::size_t n = c.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double model = p[0] * c[i].current.x + p[1] * c[i].current.y + p[2];
+    const double rho = c[i].current.scale / (c[i].desired.scale * Zstar);
+    m_residuals[i] = std::abs(rho - model) / std::max(model, 1e-12);
+  }
+  m_logRatios = m_residuals; // a copy for the median; the buffer keeps its capacity
+  const double scale = std::max(1.4826 * medianOf(m_logRatios), kMinRelativeScale);
+  N.setZero();
+  r.setZero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = tukey(m_residuals[i] / scale);
+    const Eigen::Vector3d a(c[i].current.x, c[i].current.y, 1.0);
+    const double rho = c[i].current.scale / (c[i].desired.scale * Zstar);
+    N += w * a * a.transpose();
+    r += w * rho * a;
+  }
+}
+
+
+// IRLS with Tukey weights on relative residuals, from the constant estimate; the constant one
+// whenever the plane is not determined or leaves the depth range
 PlaneDepth ScaleDepthEstimator::plane(const Correspondences &c, double Zstar, bool *usedPlane)
 {
   const PlaneDepth start = constant(c, Zstar);
   if (usedPlane != nullptr) {
     *usedPlane = false;
   }
-  const std::size_t n = c.size();
-  if (n < 4) {
+  if (c.size() < 4 || !fittable(c)) {
     return start;
   }
-  for (const Correspondence &k : c) {
-    if (!(k.current.scale > 0.0 && k.desired.scale > 0.0) || !std::isfinite(k.current.x) ||
-        !std::isfinite(k.current.y) || !std::isfinite(k.current.scale / k.desired.scale)) {
-      return start; // left to the caller's validation
-    }
-  }
   Eigen::Vector3d p(0.0, 0.0, start.C);
-  m_residuals.resize(n);
+  m_residuals.resize(c.size());
   for (int iteration = 0; iteration < kIterations; ++iteration) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double model = p[0] * c[i].current.x + p[1] * c[i].current.y + p[2];
-      const double rho = c[i].current.scale / (c[i].desired.scale * Zstar);
-      m_residuals[i] = std::abs(rho - model) / std::max(model, 1e-12);
-    }
-    m_logRatios = m_residuals; // a copy for the median; the buffer keeps its capacity
-    const double scale = std::max(1.4826 * medianOf(m_logRatios), kMinRelativeScale);
-    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d r = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double w = tukey(m_residuals[i] / scale);
-      const Eigen::Vector3d a(c[i].current.x, c[i].current.y, 1.0);
-      const double rho = c[i].current.scale / (c[i].desired.scale * Zstar);
-      N += w * a * a.transpose();
-      r += w * rho * a;
-    }
-    // the weighted image spread must span both directions, as checkSpread asks of any set:
-    // across a line of points, the slope of the plane comes from noise alone
-    const double weight = N(2, 2);
-    if (!(weight >= kMinPlaneWeight)) {
+    Eigen::Matrix3d N;
+    Eigen::Vector3d r;
+    weightedNormalEquations(c, Zstar, p, N, r);
+    if (!determinesPlane(N)) {
       return start;
-    }
-    const Eigen::Vector2d mean = N.block<2, 1>(0, 2) / weight;
-    const Eigen::Matrix2d spread = N.block<2, 2>(0, 0) / weight - mean * mean.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(spread, Eigen::EigenvaluesOnly);
-    const Eigen::Vector2d lambdas = eigen.eigenvalues();
-    if (!(lambdas[0] > kMinPlaneSpreadRatio * lambdas[1])) {
-      return start; // the weighted points are (nearly) collinear: the plane is not determined
     }
     p = N.ldlt().solve(r);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double rho = p[0] * c[i].current.x + p[1] * c[i].current.y + p[2];
-    if (!(rho * Zstar > 1.0 / kMaxDepthRatio && rho * Zstar < kMaxDepthRatio)) {
-      return start;
-    }
+  if (!depthsInRange(c, Zstar, p)) {
+    return start;
   }
   if (usedPlane != nullptr) {
     *usedPlane = true;

@@ -56,6 +56,10 @@ public:
   PlaneDepth plane(const Correspondences &c, double Zstar, bool *usedPlane = nullptr);
 
 private:
+  //! One IRLS step: the residuals of the plane \p p and the weighted normal equations N p' = r of the next.
+  void weightedNormalEquations(const Correspondences &c, double Zstar, const Eigen::Vector3d &p, Eigen::Matrix3d &N,
+                               Eigen::Vector3d &r);
+
   std::vector<double> m_logRatios;
   std::vector<double> m_residuals;
 };

@@ -85,6 +85,29 @@ private:
   Row6 weightRate(const AlignedCorrespondences &aligned, int axis, int m, const std::vector<double> &c,
                   const Eigen::Matrix2d &Ginv, const Eigen::Vector2d &lambda) const;
 
+  //! The decoupled centroid before any hand-over: value, desired value, error row, and
+  //! sum_i w0_i (q'_i - q^_i) for the sensitivity.
+  struct Weighted
+  {
+    double value = 0.0;
+    double desiredValue = 0.0;
+    double rawDotD = 0.0;
+    Row6 L = Row6::Zero();
+  };
+
+  //! Fills m_rawWeights and m_weights (scale times raw); the values and the direct term of the row.
+  Weighted weightedValues(const AlignedCorrespondences &aligned, int axis, int m, double k, double scale,
+                          const Eigen::Vector2d &lambda);
+  //! Fills m_sensitivity: the sensitivity of the error e to the raw weights, for the normalization.
+  void errorSensitivity(const AlignedCorrespondences &aligned, int axis, WeightNormalization normalization, double e,
+                        double S, double scale, double k, double rawDotD);
+  //! Blends \p w and the weights with the plain centroid by the hand-over fraction beta (rate dBetaDS).
+  void blendHandOver(const AlignedCorrespondences &aligned, int axis, int m, double k, double beta, double dBetaDS,
+                     const Eigen::Matrix2d &Ginv, const Eigen::Vector2d &lambda, Weighted &w);
+  //! The outputs of the plain centroid alone (beta = 1).
+  void commitPlain(const AlignedCorrespondences &aligned, int axis, int m, double k, bool singular,
+                   const Eigen::Vector2d &lambda);
+
   Uniform m_uniform;
   double m_handOverFraction = 0.0;
   std::vector<double> m_rawWeights;
