@@ -7,20 +7,12 @@
 
 #include <siftvs/Exception.h>
 
+#include "Numeric.h"
+
 namespace siftvs
 {
 namespace
 {
-
-// splitmix64's finalizer: every input bit flips each output bit with probability ~1/2
-std::uint64_t mix(std::uint64_t z)
-{
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 
 // the bit pattern of v, with -0 read as +0 (equal values, equal bits)
 std::uint64_t bitsOf(double v)
@@ -127,7 +119,7 @@ std::uint64_t LineDistortionPairSelection::keyOf(const SiftPoint &p)
 {
   std::uint64_t h = 0;
   for (std::uint64_t b : bitsOf(p)) {
-    h = mix(h ^ b);
+    h = detail::splitMix64(h ^ b);
   }
   return h;
 }
