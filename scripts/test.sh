@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The test command. Installs missing Debian packages, builds with the `ci` preset (warnings as
-# errors), installs the package, builds and runs the examples as external projects against it
-# (find_package(siftvs)) and runs the whole ctest suite.
-# With --all (what CI runs, .ci/run) it then runs the sanitizer suite (`debug` preset:
-# AddressSanitizer and UBSan, a report fails its test) and every fuzz target for
-# SIFTVS_FUZZ_SECONDS (default 30) seconds.
+# The test command. Installs missing Debian packages, builds with the `quick` preset (warnings as
+# errors, -O1, no Google Benchmark programs: the whole ctest suite in under 10 minutes on 2 cores),
+# installs the package, builds and runs the examples as external projects against it
+# (find_package(siftvs)) and runs every test.
+# With --all (what CI runs, .ci/run) the same with the `ci` preset (Release, -O3, the benchmark
+# programs' smoke tests too), then the sanitizer suite (`debug` preset: AddressSanitizer and UBSan,
+# a report fails its test) and every fuzz target for SIFTVS_FUZZ_SECONDS (default 30) seconds.
 # Usage: scripts/test.sh [--all]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,19 +22,21 @@ esac
 
 scripts/install-deps.sh
 
-cmake --preset ci
-cmake --build --preset ci
-cmake --install build/ci --prefix build/ci-install
+preset=quick
+$all && preset=ci
+cmake --preset "$preset"
+cmake --build --preset "$preset"
+cmake --install "build/$preset" --prefix "build/$preset-install"
 
 # users' projects: only the installed package, none of the source tree
 for example in servo_with_vpservo compare_with_point_ibvs; do
-  cmake -S "examples/$example" -B "build/example-external/$example" -G Ninja \
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root/build/ci-install"
-  cmake --build "build/example-external/$example"
-  "build/example-external/$example/$example"
+  cmake -S "examples/$example" -B "build/example-external/$preset/$example" -G Ninja \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root/build/$preset-install"
+  cmake --build "build/example-external/$preset/$example"
+  "build/example-external/$preset/$example/$example"
 done
 
-ctest --preset ci
+ctest --preset "$preset"
 $all || exit 0
 
 cmake --preset debug
