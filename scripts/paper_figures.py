@@ -327,7 +327,8 @@ def markdown_table(header, rows):
     return "\n".join([line(header), line(["---"] * len(header))] + [line(r) for r in rows])
 
 
-RUN_TABLE_HEADER = ("run", "scene", "dof", "scheme", "controller", "converged", "iterations",
+RUN_TABLE_HEADER = ("run", "scene", "dof", "scheme", "controller", "converged",
+                    "iterations to converge (run length if not)",
                     "stop reason", "max |ty| (mm)", "final |t| (mm)", "final |θu| (deg)",
                     "path ratio", "mean matches", "render ms", "extract ms", "match ms",
                     "verify ms", "features ms", "control ms")
