@@ -14,7 +14,6 @@
 #include <siftvs/TwistLimits.h>
 #include <siftvs/control/LoopOutcome.h>
 #include <siftvs/control/Observer.h>
-#include <siftvs/control/StageTimes.h>
 
 namespace siftvs::control
 {
