@@ -1,5 +1,6 @@
 // Small numeric helpers every siftvs library and program shares: pi and degree conversions, the
-// positive-and-finite check of a setting, and SplitMix64 (seeds and hashes). Internal: built from
+// positive-and-finite check of a setting, SplitMix64 (seeds and hashes) and the component copies
+// between ViSP, Eigen and std::array vectors. Internal: built from
 // src/common, never installed; each function keeps the arithmetic order of the code it replaced,
 // so results stay bit-identical.
 #ifndef SIFTVS_COMMON_NUMERIC_H
@@ -33,6 +34,18 @@ constexpr std::uint64_t splitMix64(std::uint64_t x)
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
+}
+
+/*!
+  Copies components 0..n-1 of \p from into \p to through operator[]: the twist's and the error's copies
+  between ViSP (vpColVector), Eigen (Twist) and std::array, written once. \p to must hold n.
+*/
+template <typename To, typename From>
+void copyComponents(To &to, const From &from, unsigned int n = 6)
+{
+  for (unsigned int i = 0; i < n; ++i) {
+    to[i] = from[i];
+  }
 }
 
 //! Uniform in [0, 1) from the top 53 bits of \p bits (the standard fixes mt19937_64's output, not its distributions').

@@ -187,17 +187,13 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   if (twist == nullptr) {
     return true;
   }
-  for (unsigned int i = 0; i < 6; ++i) {
-    m_twist[i] = (*twist)[i];
-  }
+  detail::copyComponents(m_twist, *twist);
   saturateTwist(m_twist, m_options.safetyMaxLinear, m_options.safetyMaxAngular); // a no-op within the limits
   const vpColVector &v = m_twist;
   const ControllerTimings timings = m_controller.lastTimings();
   record.times.features = timings.features;
   record.error = &m_controller.error();
-  for (unsigned int i = 0; i < 6; ++i) {
-    record.twist[i] = v[i];
-  }
+  detail::copyComponents(record.twist, v);
 
   const auto t0 = Clock::now();
   const RobotStatus status = applyForOnePeriod(m_robot, v, m_options.period);

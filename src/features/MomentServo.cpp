@@ -446,12 +446,8 @@ void MomentServo::Impl::commit(const Eigen::Matrix<double, 6, 1> &e, const Eigen
 {
   m_committed = 1 - m_committed;
   m_L = L;
-  for (unsigned int k = 0; k < m_dimension; ++k) {
-    m_errorOut[k] = e[k];
-  }
-  for (unsigned int k = 0; k < 6; ++k) {
-    m_twist[k] = v[k];
-  }
+  detail::copyComponents(m_errorOut, e, m_dimension);
+  detail::copyComponents(m_twist, v);
   m_saturated = saturated;
   m_lastDepth = 1.0 / depth.C;
   m_lastPlane = depth;

@@ -7,6 +7,8 @@
 #include <siftvs/control/SimulatorCameraRobot.h>
 #include <siftvs/synthetic/SyntheticObserver.h>
 
+#include "Numeric.h"
+
 namespace siftvs::synthetic
 {
 namespace
@@ -37,9 +39,7 @@ public:
     if (r.commanded) {
       sample.error = *r.error;
       sample.velocity = vpColVector(6);
-      for (unsigned int i = 0; i < 6; ++i) {
-        sample.velocity[i] = r.twist[i];
-      }
+      detail::copyComponents(sample.velocity, r.twist);
     }
     m_history.push_back(std::move(sample));
   }

@@ -1,9 +1,11 @@
 // Numeric.h: SplitMix64 gives the published stream, the unit draw stays in [0, 1), degrees and
-// radians invert each other in the order of operations the code relied on, and a usable setting
-// is > 0 and finite.
+// radians invert each other in the order of operations the code relied on, a usable setting
+// is > 0 and finite, and a component copy copies the first n.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,16 @@ TEST(Numeric, AUsableSettingIsPositiveAndFinite)
   EXPECT_FALSE(isPositiveFinite(std::numeric_limits<double>::infinity()));
   EXPECT_FALSE(isPositiveFinite(std::numeric_limits<double>::quiet_NaN()));
   EXPECT_FALSE(isPositiveFinite(std::numeric_limits<float>::quiet_NaN()));
+}
+
+TEST(Numeric, CopyComponentsCopiesTheFirstNAndNoMore)
+{
+  const std::array<double, 6> from = {1, 2, 3, 4, 5, 6};
+  std::vector<double> to(6, -1.0);
+  copyComponents(to, from, 4);
+  EXPECT_EQ(to, (std::vector<double>{1, 2, 3, 4, -1, -1}));
+  copyComponents(to, from);
+  EXPECT_EQ(to, (std::vector<double>{1, 2, 3, 4, 5, 6}));
 }
 
 } // namespace
