@@ -306,15 +306,12 @@ nlohmann::json resultsJson(const std::vector<MethodSummary> &summaries, const nl
 }
 
 
-// results.md
-std::string resultsMarkdown(const std::vector<MethodSummary> &summaries, const nlohmann::json &protocol)
+namespace
 {
-  std::ostringstream md;
-  md << "# siftvs_benchmark results\n\n";
-  md << "Protocol: `" << protocol.dump() << "`\n\n";
-  md << "Scoring: **strict**: " << kStrict << "; **CNS**: " << kCns << "; **ViT-VS**: " << kVitvs
-     << ". Rates with their Wilson 95 % interval; iterations (to converge), residuals, path ratios and "
-        "deviations from the straight line are over strict successes.\n\n";
+
+// results.md's main table: one row per method
+void writeMethodTable(std::ostringstream &md, const std::vector<MethodSummary> &summaries)
+{
   md << "| method | strict success | CNS success | ViT-VS success | iterations median / p90 | final mm median / "
         "worst | final deg median / worst | path ratio median / p90 | deviation mm median / worst | stop reasons | "
         "ms per iteration (render, extract, match, verify, features, control) |\n";
@@ -331,49 +328,84 @@ std::string resultsMarkdown(const std::vector<MethodSummary> &summaries, const n
        << fixed(t.match, 1) << ", " << fixed(t.verify, 1) << ", " << fixed(t.features, 1) << ", " << fixed(t.control, 1)
        << " |\n";
   }
-  if (!summaries.empty()) {
-    const std::array<double, 2> &e = summaries.front().thirdEdgesDeg;
-    md << "\nBy initial rotation, in thirds of the starts (below " << fixed(e[0], 1) << " deg, up to " << fixed(e[1], 1)
-       << " deg, above), successes strict / CNS / ViT-VS of the runs in each:\n\n";
-    md << "| method | first third | second third | last third |\n|---|---|---|---|\n";
-    for (const MethodSummary &s : summaries) {
-      md << "| " << s.method;
-      for (const ThirdSummary &third : s.thirds) {
-        md << " | " << third.strictSuccesses << " / " << third.cnsSuccesses << " / " << third.vitvsSuccesses << " of "
-           << third.n;
-      }
-      md << " |\n";
-    }
+}
+
+
+// successes by thirds of the initial rotation, as CNS reports them
+void writeThirdsTable(std::ostringstream &md, const std::vector<MethodSummary> &summaries)
+{
+  if (summaries.empty()) {
+    return;
   }
-  bool anyStops = false;
+  const std::array<double, 2> &e = summaries.front().thirdEdgesDeg;
+  md << "\nBy initial rotation, in thirds of the starts (below " << fixed(e[0], 1) << " deg, up to " << fixed(e[1], 1)
+     << " deg, above), successes strict / CNS / ViT-VS of the runs in each:\n\n";
+  md << "| method | first third | second third | last third |\n|---|---|---|---|\n";
   for (const MethodSummary &s : summaries) {
-    anyStops = anyStops || !s.unsettled.empty();
-  }
-  if (anyStops) {
-    md << "\nRuns that did not settle, and why (at most " << kStopsListed << " per method here; results.json lists "
-       << "them all):\n\n| method | start | stop reason | message |\n|---|---|---|---|\n";
-    for (const MethodSummary &s : summaries) {
-      for (std::size_t k = 0; k < s.unsettled.size() && k < kStopsListed; ++k) {
-        const StopRecord &stop = s.unsettled[k];
-        std::string message = stop.message;
-        std::replace(message.begin(), message.end(), '|', '/'); // a table cell
-        md << "| " << s.method << " | " << stop.start << " | " << stop.reason << " | " << message << " |\n";
-      }
+    md << "| " << s.method;
+    for (const ThirdSummary &third : s.thirds) {
+      md << " | " << third.strictSuccesses << " / " << third.cnsSuccesses << " / " << third.vitvsSuccesses << " of "
+         << third.n;
     }
+    md << " |\n";
   }
-  bool anyPaired = false;
+}
+
+
+// the first runs of each method that did not settle, with the loop's message
+void writeStopsTable(std::ostringstream &md, const std::vector<MethodSummary> &summaries)
+{
+  const bool anyStops =
+      std::any_of(summaries.begin(), summaries.end(), [](const MethodSummary &s) { return !s.unsettled.empty(); });
+  if (!anyStops) {
+    return;
+  }
+  md << "\nRuns that did not settle, and why (at most " << kStopsListed << " per method here; results.json lists "
+     << "them all):\n\n| method | start | stop reason | message |\n|---|---|---|---|\n";
   for (const MethodSummary &s : summaries) {
-    anyPaired = anyPaired || s.paired;
-  }
-  if (anyPaired) {
-    md << "\nPaired with `" << kReferenceMethod << "` on the same starts (strict):\n\n";
-    md << "| method | solved only by it | solved only by " << kReferenceMethod << " |\n|---|---|---|\n";
-    for (const MethodSummary &s : summaries) {
-      if (s.paired) {
-        md << "| " << s.method << " | " << startsText(s.onlyThis) << " | " << startsText(s.onlyReference) << " |\n";
-      }
+    for (std::size_t k = 0; k < s.unsettled.size() && k < kStopsListed; ++k) {
+      const StopRecord &stop = s.unsettled[k];
+      std::string message = stop.message;
+      std::replace(message.begin(), message.end(), '|', '/'); // a table cell
+      md << "| " << s.method << " | " << stop.start << " | " << stop.reason << " | " << message << " |\n";
     }
   }
+}
+
+
+// the starts each method solves and the reference method does not, and the reverse
+void writePairedTable(std::ostringstream &md, const std::vector<MethodSummary> &summaries)
+{
+  const bool anyPaired =
+      std::any_of(summaries.begin(), summaries.end(), [](const MethodSummary &s) { return s.paired; });
+  if (!anyPaired) {
+    return;
+  }
+  md << "\nPaired with `" << kReferenceMethod << "` on the same starts (strict):\n\n";
+  md << "| method | solved only by it | solved only by " << kReferenceMethod << " |\n|---|---|---|\n";
+  for (const MethodSummary &s : summaries) {
+    if (s.paired) {
+      md << "| " << s.method << " | " << startsText(s.onlyThis) << " | " << startsText(s.onlyReference) << " |\n";
+    }
+  }
+}
+
+} // namespace
+
+
+// results.md
+std::string resultsMarkdown(const std::vector<MethodSummary> &summaries, const nlohmann::json &protocol)
+{
+  std::ostringstream md;
+  md << "# siftvs_benchmark results\n\n";
+  md << "Protocol: `" << protocol.dump() << "`\n\n";
+  md << "Scoring: **strict**: " << kStrict << "; **CNS**: " << kCns << "; **ViT-VS**: " << kVitvs
+     << ". Rates with their Wilson 95 % interval; iterations (to converge), residuals, path ratios and "
+        "deviations from the straight line are over strict successes.\n\n";
+  writeMethodTable(md, summaries);
+  writeThirdsTable(md, summaries);
+  writeStopsTable(md, summaries);
+  writePairedTable(md, summaries);
   return md.str();
 }
 
