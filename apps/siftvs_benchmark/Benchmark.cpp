@@ -226,6 +226,33 @@ BenchmarkOutcome runBenchmark(const BenchmarkConfig &config, std::atomic<bool> &
 }
 
 
+namespace
+{
+
+// what a merge lacks is reported on stderr, not fatal: a shard may still be running, or was cut short
+void reportMissing(const nlohmann::json &protocol, const std::map<Key, std::size_t> &seen)
+{
+  const std::vector<std::string> methods = protocol.at("methods").get<std::vector<std::string>>();
+  const std::size_t starts = protocol.value("starts", std::size_t{0});
+  std::size_t missing = 0;
+  std::string example;
+  for (std::size_t k = 0; k < starts; ++k) {
+    for (const std::string &m : methods) {
+      if (seen.count({k, m}) == 0 && missing++ == 0) {
+        example = "start " + std::to_string(k) + " with " + m;
+      }
+    }
+  }
+  if (missing > 0) {
+    std::fprintf(stderr,
+                 "siftvs_benchmark merge: %zu of %zu runs missing (first: %s); the tables count what is there\n",
+                 missing, starts * methods.size(), example.c_str());
+  }
+}
+
+} // namespace
+
+
 // shards of one protocol into one output
 void mergeBenchmarks(const std::vector<std::string> &directories, const std::string &out, const std::string &python,
                      const std::string &figureScript)
@@ -264,23 +291,8 @@ void mergeBenchmarks(const std::vector<std::string> &directories, const std::str
       rows.push_back(std::move(r));
     }
   }
-  // what is missing is reported, not fatal: a shard may still be running, or was cut short
+  reportMissing(protocol, seen);
   const std::vector<std::string> methods = protocol.at("methods").get<std::vector<std::string>>();
-  const std::size_t starts = protocol.value("starts", std::size_t{0});
-  std::size_t missing = 0;
-  std::string example;
-  for (std::size_t k = 0; k < starts; ++k) {
-    for (const std::string &m : methods) {
-      if (seen.count({k, m}) == 0 && missing++ == 0) {
-        example = "start " + std::to_string(k) + " with " + m;
-      }
-    }
-  }
-  if (missing > 0) {
-    std::fprintf(stderr,
-                 "siftvs_benchmark merge: %zu of %zu runs missing (first: %s); the tables count what is there\n",
-                 missing, starts * methods.size(), example.c_str());
-  }
   nlohmann::json merged = protocol;
   merged["shard"] = "merged";
   merged["merged_from"] = directories.size();
