@@ -99,14 +99,57 @@ void parseShard(const std::string &text, BenchmarkConfig &c)
 }
 
 
-// the merge subcommand
-int runMerge(const std::vector<std::string> &dirs, const std::string &out, const std::string &python, bool noFigures)
+// the merge subcommand's settings
+struct MergeFlags
 {
-  const std::string script = noFigures ? "" : siftvs::apps::scriptBesidePlotScript("benchmark_figures.py");
-  siftvs::benchmark::mergeBenchmarks(dirs, out, python, script);
-  std::ifstream md(out + "/results.md");
+  std::vector<std::string> directories;
+  std::string out;
+  std::string python = "/usr/bin/python3";
+  bool noFigures = false;
+};
+
+
+// `merge DIR... --out DIR [--python P] [--no-figures]`
+CLI::App *addMergeCommand(CLI::App &app, MergeFlags &flags)
+{
+  CLI::App *merge = app.add_subcommand("merge", "merge the outputs of shards into one");
+  merge->add_option("directories", flags.directories, "output directories of the shards")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", flags.out, "output directory")->required();
+  merge->add_option("--python", flags.python, "Python with matplotlib for the figures");
+  merge->add_flag("--no-figures", flags.noFigures, "do not draw the figures");
+  return merge;
+}
+
+
+// the merge subcommand
+int runMerge(const MergeFlags &flags)
+{
+  const std::string script = flags.noFigures ? "" : siftvs::apps::scriptBesidePlotScript("benchmark_figures.py");
+  siftvs::benchmark::mergeBenchmarks(flags.directories, flags.out, flags.python, script);
+  std::ifstream md(flags.out + "/results.md");
   std::cout << md.rdbuf();
   return 0;
+}
+
+
+// what the parsed flags set beyond their own variables, then the checks of the whole
+void finishConfig(BenchmarkConfig &config, const BenchmarkFlags &flags, const siftvs::apps::DeferredOptions &deferred)
+{
+  siftvs::apps::applyDeferred(deferred, config.servo, config.loop);
+  config.methods = siftvs::control::Method::parseList(flags.methods);
+  parseShard(flags.shard, config);
+  if (flags.boxM.size() == 3) {
+    config.lookAt.boxXM = flags.boxM[0];
+    config.lookAt.boxYM = flags.boxM[1];
+    config.lookAt.boxZM = flags.boxM[2];
+  }
+  if (flags.rollDeg->count() > 0) {
+    config.lookAt.rollDeg = config.ranges.rollDeg;
+  }
+  config.figureScript = flags.noFigures ? "" : siftvs::apps::scriptBesidePlotScript("benchmark_figures.py");
+  siftvs::benchmark::validate(config);
 }
 
 
@@ -141,36 +184,16 @@ int main(int argc, char **argv)
   siftvs::apps::addPerturbationOptions(app, config.servo.perturbations, deferred);
   addStartOptions(app, config, flags);
   addBenchmarkOptions(app, config, flags);
-  std::vector<std::string> mergeDirs;
-  std::string mergeOut, mergePython = "/usr/bin/python3";
-  bool mergeNoFigures = false;
-  CLI::App *merge = app.add_subcommand("merge", "merge the outputs of shards into one");
-  merge->add_option("directories", mergeDirs, "output directories of the shards")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  merge->add_option("--out", mergeOut, "output directory")->required();
-  merge->add_option("--python", mergePython, "Python with matplotlib for the figures");
-  merge->add_flag("--no-figures", mergeNoFigures, "do not draw the figures");
+  MergeFlags mergeFlags;
+  CLI::App *merge = addMergeCommand(app, mergeFlags);
   app.require_subcommand(0, 1);
   try {
     if (argc > 1 && std::string(argv[1]) == "merge") {
       merge->parse(argc - 1, argv + 1);
-      return runMerge(mergeDirs, mergeOut, mergePython, mergeNoFigures);
+      return runMerge(mergeFlags);
     }
     app.parse(argc, argv);
-    siftvs::apps::applyDeferred(deferred, config.servo, config.loop);
-    config.methods = siftvs::control::Method::parseList(flags.methods);
-    parseShard(flags.shard, config);
-    if (flags.boxM.size() == 3) {
-      config.lookAt.boxXM = flags.boxM[0];
-      config.lookAt.boxYM = flags.boxM[1];
-      config.lookAt.boxZM = flags.boxM[2];
-    }
-    if (flags.rollDeg->count() > 0) {
-      config.lookAt.rollDeg = config.ranges.rollDeg;
-    }
-    config.figureScript = flags.noFigures ? "" : siftvs::apps::scriptBesidePlotScript("benchmark_figures.py");
-    siftvs::benchmark::validate(config);
+    finishConfig(config, flags, deferred);
   }
   catch (const CLI::ParseError &e) {
     return app.exit(e) == 0 ? 0 : 2;
