@@ -34,6 +34,6 @@ endif()
 if(TARGET siftvs_sim)
   # the parser alone, not the whole benchmark program (perception, experiments) it lives in
   set(starts_dir ${PROJECT_SOURCE_DIR}/apps/siftvs_benchmark)
-  siftvs_add_fuzzer(fuzz_starts_file MAX_LEN 2048 SOURCES ${starts_dir}/StartGenerator.cpp LIBS siftvs::sim)
+  siftvs_add_fuzzer(fuzz_starts_file MAX_LEN 2048 SOURCES ${starts_dir}/StartGenerator.cpp LIBS siftvs::sim siftvs_common_internal)
   target_include_directories(fuzz_starts_file PRIVATE ${starts_dir})
 endif()
