@@ -56,6 +56,9 @@ for scheme in coupled decoupled; do
       --depth-feature scale --initial "$start6" "${video[@]}"
   done
 done
+# the paper's mean scale leaves a depth bias the library's default depth feature (the keypoints'
+# spread) does not: the 6DOF decoupled full-L run again with the default
+run "free6_decoupled_full_spread" --scene free --dof 6 --scheme decoupled --controller full --initial "$start6"
 for scheme in points moments; do
   run "katana4_${scheme}" --scene katana --dof 4 --scheme "$scheme" --initial "$start4"
   run "free6_${scheme}" --scene free --dof 6 --scheme "$scheme" --initial "$start6"
