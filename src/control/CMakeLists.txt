@@ -8,9 +8,11 @@ siftvs_add_library(control SOURCES
   MomentController.cpp
   PointIbvsController.cpp
   Robot.cpp
+  RouteFollower.cpp
   RunScore.cpp
   ServoLoop.cpp
   SimulatorCameraRobot.cpp
+  ViewGraph.cpp
   VispTaskController.cpp
 )
 target_link_libraries(siftvs_control PUBLIC siftvs::features visp_vs visp_robot)

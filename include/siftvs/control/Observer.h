@@ -1,14 +1,17 @@
 /*!
   \file Observer.h
-  \brief What the camera sees, as correspondences: the interface between perception and the loop, with
-  what an observation cost (StageTimes).
+  \brief What the camera sees, as correspondences: the interface between perception and the loop
+  (Observer; ViewObserver against the key views of a visual memory), with what an observation cost
+  (StageTimes).
 */
 #ifndef SIFTVS_CONTROL_OBSERVER_H
 #define SIFTVS_CONTROL_OBSERVER_H
 
 #include <cstddef>
+#include <vector>
 
 #include <siftvs/SiftPoint.h>
+#include <siftvs/control/ViewGraph.h>
 
 namespace siftvs::control
 {
@@ -63,6 +66,49 @@ public:
 
   //! Counts and times of the last observe() call, also after it threw.
   virtual const ObservationStats &lastStats() const = 0;
+};
+
+
+/*!
+  \brief Takes one camera image per iteration and matches it against the key views asked for.
+
+  Implementations: perception::MemoryObserver (a user's images against a perception::VisualMemory),
+  and the simulator's rendered one (experiments). Each iteration the follower calls capture() once,
+  then observe() for one or two key views (two while it hands over); localize() once, on the first
+  image of a run. Like Observer, it sees only what a camera would.
+*/
+class ViewObserver
+{
+public:
+  virtual ~ViewObserver() = default;
+
+  //! Number of key views (valid view indices are 0 .. viewCount()-1).
+  virtual std::size_t viewCount() const = 0;
+  //! The memory's links (planRoute() reads them).
+  virtual const ViewGraph &graph() const = 0;
+  //! The key view the servo must end at.
+  virtual std::size_t goal() const = 0;
+
+  //! Takes the current camera image; the calls below until the next capture() are about it.
+  virtual void capture() = 0;
+  /*!
+    \brief The key views the captured image matches, best first, each verified (geometric check):
+    the route starts at one of them. Empty when none matches.
+  */
+  virtual std::vector<ViewCandidate> localize() = 0;
+  /*!
+    \brief The captured image's correspondences with key view \p view (current = the image, desired = the
+    key view), into \p out (reusing its storage); tracked from the last call on the same view.
+    \throw siftvs::Exception TooFewCorrespondences when they are too few; InvalidArgument for a bad view.
+  */
+  virtual void observe(std::size_t view, Correspondences &out) = 0;
+  //! Counts and times of the last observe() (or of the capture and localize() before the first).
+  virtual const ObservationStats &lastStats() const = 0;
+  /*!
+    \brief Forgets what was tracked: the next observe() of every view is matched in full (a new run, or
+    the servo switched views).
+  */
+  virtual void reset() = 0;
 };
 
 } // namespace siftvs::control
