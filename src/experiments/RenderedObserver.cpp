@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+
 namespace siftvs::experiments
 {
 namespace
@@ -15,39 +16,12 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 
-// why a frame was fully matched, as static text
-const char *noteOf(perception::FallbackReason reason)
+// the match's stats with the render time already measured
+void keepRender(const control::ObservationStats &match, control::ObservationStats &stats)
 {
-  switch (reason) {
-  case perception::FallbackReason::None:
-    return "";
-  case perception::FallbackReason::Disabled:
-    return "tracking off";
-  case perception::FallbackReason::NoPrediction:
-    return "no prediction";
-  case perception::FallbackReason::TooFewTracked:
-    return "too few tracked";
-  case perception::FallbackReason::InlierDrop:
-    return "inlier drop";
-  case perception::FallbackReason::LowInlierRatio:
-    break;
-  }
-  return "low inlier ratio";
-}
-
-
-// the loop's view of the matcher's counts and times
-void copyStats(const perception::MatchStats &m, control::ObservationStats &s)
-{
-  s.keypoints = m.keypoints;
-  s.matches = m.tracked ? m.trackedMatches : m.mutualMatches;
-  // what is returned: the refined matches when the refinement ran and did not fall back
-  s.inliers = m.refined > 0 && !m.refineFallback ? m.refined : m.inliers;
-  s.tracked = m.tracked;
-  s.note = noteOf(m.fallback);
-  s.times.extract = m.extractMs;
-  s.times.match = m.matchMs;
-  s.times.verify = m.verifyMs + m.refineMs; // both post-process the matches
+  const double render = stats.times.render;
+  stats = match;
+  stats.times.render = render;
 }
 
 } // namespace
@@ -105,10 +79,10 @@ void RenderedObserver::observe(Correspondences &out)
     m_matcher.match(m_gray, out);
   }
   catch (...) {
-    copyStats(m_matcher.lastStats(), m_stats);
+    keepRender(perception::observationStats(m_matcher.lastStats()), m_stats);
     throw;
   }
-  copyStats(m_matcher.lastStats(), m_stats);
+  keepRender(perception::observationStats(m_matcher.lastStats()), m_stats);
   if (m_wrong) {
     m_wrong->apply(out);
   }

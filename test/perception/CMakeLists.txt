@@ -34,3 +34,8 @@ siftvs_add_gtest(test_patch_refiner
   SOURCES test_patch_refiner.cpp
   LIBS siftvs_perception_testing opencv_features2d
   PROPERTIES LABELS perception)
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+siftvs_add_gtest(test_visual_memory
+  SOURCES test_visual_memory.cpp
+  LIBS siftvs_perception_testing opencv_imgcodecs
+  PROPERTIES LABELS perception)

@@ -2,8 +2,8 @@
   \file SiftMatcher.h
   \brief Reference-vs-current SIFT matching that returns siftvs::Correspondences for the servo, at camera rate.
 
-  The one class of siftvs::perception that programs use, with its statistics (MatchStats) and its settings
-  (Options.h). The stages it runs (extraction, descriptor search, guided matching, geometric verification,
+  The one class of siftvs::perception that programs use, with its statistics (MatchStats, and observationStats()
+  for the loop) and its settings (Options.h). The stages it runs (extraction, descriptor search, guided matching, geometric verification,
   photometric refinement) are internal to the library and held through a private implementation.
 */
 #ifndef SIFTVS_PERCEPTION_SIFTMATCHER_H
@@ -24,6 +24,7 @@
 
 #include <siftvs/EnumNames.h>
 #include <siftvs/SiftPoint.h>
+#include <siftvs/control/Observer.h>
 #include <siftvs/perception/Options.h>
 
 namespace siftvs::perception
@@ -242,6 +243,14 @@ private:
 
   std::unique_ptr<Impl> m_impl; //!< never null, except in a moved-from matcher
 };
+
+/*!
+  \brief The loop's counts and times of one match: keypoints; candidate matches (guided ones when the
+  frame was tracked, else the mutual ones); the correspondences returned (the refined ones when the
+  refinement ran without falling back); tracked and why not (static text); extract, match and verify
+  times, ms (verify includes the refinement). The render time is left 0: the caller adds the camera's.
+*/
+control::ObservationStats observationStats(const MatchStats &stats);
 
 } // namespace siftvs::perception
 
