@@ -5,6 +5,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 siftvs_add_library(experiments SOURCES
   CsvLog.cpp
   IdealObserver.cpp
+  KeyViews.cpp
   Perturbations.cpp
   TexturePerturbation.cpp
   RenderedObserver.cpp

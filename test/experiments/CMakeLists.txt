@@ -10,3 +10,5 @@ siftvs_add_gtest(test_ideal_observer SOURCES test_ideal_observer.cpp LIBS siftvs
   PROPERTIES LABELS sim ENVIRONMENT "${_experiments_env}")
 siftvs_add_gtest(test_perturbations SOURCES test_perturbations.cpp LIBS siftvs::experiments)
 siftvs_add_gtest(test_texture_perturbation SOURCES test_texture_perturbation.cpp LIBS siftvs::experiments)
+siftvs_add_gtest(test_key_views SOURCES test_key_views.cpp LIBS siftvs::experiments
+  PROPERTIES LABELS closed_loop ENVIRONMENT "${_experiments_env}")
