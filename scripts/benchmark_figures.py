@@ -28,7 +28,7 @@ def read_runs(path):
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
             for key, value in row.items():
-                if key not in ("method", "stop_reason", "stop_message"):
+                if key not in ("method", "stop_reason", "stop_message", "route", "hand_overs"):
                     row[key] = float(value)
             by_method.setdefault(row["method"], []).append(row)
     return by_method

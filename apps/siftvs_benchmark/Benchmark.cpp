@@ -42,9 +42,12 @@ struct Shared
   std::vector<RunRow> &rows;
   Progress &progress;
   std::exception_ptr failure;
-  // the reference view's keypoints, extracted by the first worker and shared by the others
+  // the reference view's keypoints, extracted by the first worker and shared by the others, and the
+  // visual memory (with --key-views), taught or loaded by the first worker (the futures after both promises)
   std::promise<std::shared_ptr<const perception::Reference>> referencePromise;
+  std::promise<std::shared_ptr<const perception::VisualMemory>> memoryPromise;
   std::shared_future<std::shared_ptr<const perception::Reference>> reference = referencePromise.get_future().share();
+  std::shared_future<std::shared_ptr<const perception::VisualMemory>> memory = memoryPromise.get_future().share();
 };
 
 
@@ -69,22 +72,29 @@ void work(Shared &shared, bool first)
 {
   BenchmarkConfig config = shared.config;
   try {
+    std::shared_ptr<const perception::VisualMemory> memory;
     if (!first) {
       config.servo.sharedReference = shared.reference.get(); // rethrows the first worker's failure
+      memory = shared.memory.get();
     }
     std::optional<Worker> built;
     try {
-      built.emplace(config);
+      built.emplace(config, memory);
+      if (first && built->memory() && config.keyViews.rfind("rings:", 0) == 0) {
+        built->memory()->save((std::filesystem::path(config.out) / "memory").string()); // to look at, or reuse
+      }
     }
     catch (...) {
       if (first) {
         shared.referencePromise.set_exception(std::current_exception());
+        shared.memoryPromise.set_exception(std::current_exception());
       }
       throw;
     }
     Worker &worker = *built;
     if (first) {
       shared.referencePromise.set_value(worker.reference());
+      shared.memoryPromise.set_value(worker.memory());
     }
     for (;;) {
       const std::size_t slot = shared.next.fetch_add(1);
@@ -169,9 +179,10 @@ BenchmarkOutcome runBenchmark(const BenchmarkConfig &config, std::atomic<bool> &
   sim::requireServoableDof(sim::robotKindOf(config.servo.scene), config.controller.dof); // before writing anything
   const nlohmann::json protocol = protocolJson(config);
   claimOutput(config, protocol);
-  const StartSource source = !config.startsFile.empty()          ? StartSource(readStartsFile(config.startsFile))
-                             : config.sampler == Sampler::LookAt ? StartSource(config.lookAt, config.seed)
-                                                                 : StartSource(config.ranges, config.seed);
+  const StartSource source = !config.startsFile.empty()              ? StartSource(readStartsFile(config.startsFile))
+                             : config.sampler == Sampler::LookAt     ? StartSource(config.lookAt, config.seed)
+                             : config.sampler == Sampler::Hemisphere ? StartSource(config.hemisphere, config.seed)
+                                                                     : StartSource(config.ranges, config.seed);
   const std::vector<std::size_t> mine = shardStarts(config, source.count(config.starts));
   const std::vector<std::string> methods = methodNames(config);
 
@@ -204,7 +215,7 @@ BenchmarkOutcome runBenchmark(const BenchmarkConfig &config, std::atomic<bool> &
   limitLibraryThreads(config.jobs);
   Progress progress(remaining, methods);
   const std::size_t before = rows.size();
-  Shared shared{config, source, todo, done, interrupt, {}, {}, runs, rows, progress, nullptr, {}};
+  Shared shared{config, source, todo, done, interrupt, {}, {}, runs, rows, progress, nullptr, {}, {}};
   std::vector<std::thread> threads;
   for (int j = 0; j < config.jobs && static_cast<std::size_t>(j) < std::max<std::size_t>(todo.size(), 1); ++j) {
     threads.emplace_back(work, std::ref(shared), j == 0);

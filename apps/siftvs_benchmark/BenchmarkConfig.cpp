@@ -31,11 +31,20 @@ nlohmann::json protocolJson(const BenchmarkConfig &c)
                    {"sampler", nameOf(c.sampler)},
                    {"translation_mm", c.ranges.translationMm},
                    {"tilt_deg", c.ranges.tiltDeg},
-                   {"roll_deg", c.sampler == Sampler::LookAt ? c.lookAt.rollDeg : c.ranges.rollDeg},
+                   {"roll_deg", c.sampler == Sampler::LookAt       ? c.lookAt.rollDeg
+                                : c.sampler == Sampler::Hemisphere ? c.hemisphere.rollDeg
+                                                                   : c.ranges.rollDeg},
                    {"look_at",
                     {{"box_m", {c.lookAt.boxXM, c.lookAt.boxYM, c.lookAt.boxZM}},
                      {"circles", c.lookAt.circles},
                      {"circle_step_m", c.lookAt.circleStepM}}},
+                   {"hemisphere",
+                    {{"off_axis_deg", {c.hemisphere.offAxisMinDeg, c.hemisphere.offAxisMaxDeg}},
+                     {"distance_m", {c.hemisphere.distanceMinM, c.hemisphere.distanceMaxM}},
+                     {"circles", c.hemisphere.circles},
+                     {"circle_step_m", c.hemisphere.circleStepM}}},
+                   {"key_views", c.keyViews},
+                   {"key_view_depth", nameOf(c.keyViewDepth)},
                    {"max_redraws", c.maxRedraws},
                    {"shard", std::to_string(c.shardIndex) + "/" + std::to_string(c.shardCount)}});
   return protocol;
@@ -57,11 +66,14 @@ void validate(const BenchmarkConfig &c)
   if (c.methods.empty()) {
     reject("--methods: no method");
   }
-  if (c.controller.dof == 4 && c.sampler == Sampler::LookAt && c.startsFile.empty()) {
-    reject("--sampler look-at tilts the camera towards its look-at point: it needs --dof 6");
+  if (c.controller.dof == 4 && c.sampler != Sampler::Uniform && c.startsFile.empty()) {
+    reject("--sampler " + nameOf(c.sampler) + " tilts the camera towards its look-at point: it needs --dof 6");
   }
   if (c.controller.dof == 4 && c.sampler == Sampler::Uniform && c.ranges.tiltDeg != 0.0 && c.startsFile.empty()) {
     reject("--tilt-deg must be 0 with --dof 4: a 4DOF servo cannot correct rotations about x and y");
+  }
+  if (!c.keyViews.empty() && c.observer == ObserverKind::Ideal) {
+    reject("--key-views servoes through rendered key views: it needs the rendered observer");
   }
   if (c.shardCount < 1 || c.shardIndex < 1 || c.shardIndex > c.shardCount) {
     reject("--shard i/N needs 1 <= i <= N");

@@ -11,6 +11,7 @@
 
 #include <siftvs/control/ControllerFactory.h>
 #include <siftvs/control/ServoLoop.h>
+#include <siftvs/experiments/KeyViews.h>
 #include <siftvs/experiments/SimulatedServo.h>
 
 #include "StartGenerator.h"
@@ -54,7 +55,15 @@ struct BenchmarkConfig
   Sampler sampler = Sampler::Uniform;                            //!< how random starts are drawn
   StartRanges ranges;                                            //!< where the uniform sampler draws
   LookAtRanges lookAt;                                           //!< where the look-at sampler draws
-  std::string startsFile;                                        //!< CSV of starts instead of random ones
+  HemisphereRanges hemisphere;                                   //!< where the hemisphere sampler draws
+  /*!
+    With a visual memory: "rings:E1,E2,...:N" teaches one in the scene (experiments::RingViews), a directory
+    loads one (perception::VisualMemory::load); every method then servoes through it
+    (control::RouteFollower). Empty: the single reference.
+  */
+  std::string keyViews;
+  experiments::KeyViewDepth keyViewDepth = experiments::KeyViewDepth::Teach; //!< Z* of the taught key views
+  std::string startsFile;                                                    //!< CSV of starts instead of random ones
   unsigned int maxRedraws = 200;           //!< draws of one start the robot may refuse before giving up
   int jobs = 1;                            //!< worker threads
   int shardIndex = 1;                      //!< this run does starts k with k mod shardCount == shardIndex - 1

@@ -17,7 +17,7 @@ namespace
 {
 
 constexpr double kRadToDeg = detail::kDegPerRad;
-constexpr std::size_t kColumns = 30;
+constexpr std::size_t kColumns = 32;
 
 // a double that reads back bit for bit
 std::string exact(double v)
@@ -114,6 +114,17 @@ long integer(const std::string &cell, const char *column)
   return static_cast<long>(v);
 }
 
+
+// a route or hand-over cell: digits and its separators only (no comma, no quote)
+const std::string &routeCell(const std::string &cell, const char *column)
+{
+  if (cell.find_first_not_of("0123456789>;-") != std::string::npos) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    std::string("runs.csv: column ") + column + " is not a route: '" + cell + "'");
+  }
+  return cell;
+}
+
 } // namespace
 
 
@@ -152,7 +163,7 @@ std::string runsHeader()
   return "start_index,method,dx_mm,dy_mm,dz_mm,rx_deg,ry_deg,rz_deg,strict_success,cns_success,vitvs_success,"
          "stop_reason,iterations,final_t_mm,final_r_deg,path_ratio,iterations_to_converge,initial_t_mm,initial_r_deg,"
          "max_deviation_mm,max_distance_mm,mean_matches,redraws,t_render_ms,t_extract_ms,t_match_ms,t_verify_ms,"
-         "t_features_ms,t_control_ms,stop_message";
+         "t_features_ms,t_control_ms,route,hand_overs,stop_message";
 }
 
 
@@ -168,7 +179,8 @@ void writeRow(std::ostream &out, const RunRow &r)
       << r.iterationsToConverge << ',' << exact(r.initialTranslationMm) << ',' << exact(r.initialRotationDeg) << ','
       << exact(r.maxDeviationMm) << ',' << exact(r.maxDistanceMm) << ',' << exact(r.meanMatches) << ',' << r.redraws
       << ',' << exact(t.render) << ',' << exact(t.extract) << ',' << exact(t.match) << ',' << exact(t.verify) << ','
-      << exact(t.features) << ',' << exact(t.control) << ',' << quoted(r.stopMessage) << '\n';
+      << exact(t.features) << ',' << exact(t.control) << ',' << r.route << ',' << r.handOvers << ','
+      << quoted(r.stopMessage) << '\n';
 }
 
 
@@ -202,7 +214,9 @@ RunRow parseRow(const std::string &line)
   r.redraws = static_cast<unsigned int>(integer(c[22], "redraws"));
   r.medianTimes = {number(c[23], "t_render_ms"), number(c[24], "t_extract_ms"),  number(c[25], "t_match_ms"),
                    number(c[26], "t_verify_ms"), number(c[27], "t_features_ms"), number(c[28], "t_control_ms")};
-  r.stopMessage = unquoted(c[29]);
+  r.route = routeCell(c[29], "route");
+  r.handOvers = routeCell(c[30], "hand_overs");
+  r.stopMessage = unquoted(c[31]);
   return r;
 }
 

@@ -36,6 +36,8 @@ struct RunRow
   double meanMatches = 0.0;          //!< mean verified correspondences per iteration
   unsigned int redraws = 0;          //!< draws of this start refused by the robot before this one
   control::StageTimes medianTimes;   //!< median ms per stage
+  std::string route;     //!< with a visual memory: the key views servoed to, "12>4>0" (the goal last); else empty
+  std::string handOvers; //!< ... the iterations of each hand-over's blend, "start-end" joined by ';'; else empty
 
   //! The row of a scored run.
   static RunRow fromScore(std::size_t index, const std::string &method, const sim::Displacement &start,

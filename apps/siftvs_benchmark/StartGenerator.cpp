@@ -32,6 +32,53 @@ std::mt19937_64 streamOf(std::uint64_t seed, std::size_t index, unsigned int att
 }
 
 
+// the camera at (cx, cy, cz) of the desired frame looking at target (its x the desired camera's x made
+// orthogonal to the axis), then rolled about that axis
+vpHomogeneousMatrix lookAtPose(double cx, double cy, double cz, const vpColVector &target, double roll, const char *who)
+{
+  vpColVector z(3), x(3, 0.0);
+  z[0] = target[0] - cx;
+  z[1] = target[1] - cy;
+  z[2] = target[2] - cz;
+  const double distance = z.frobeniusNorm();
+  if (!(distance > 1e-9)) {
+    throw Exception(Exception::Code::InvalidArgument, std::string(who) + ": the look-at point is the camera centre");
+  }
+  z /= distance;
+  x[0] = 1.0;
+  x -= vpColVector::dotProd(x, z) * z; // the desired camera's x, orthogonal to the new axis
+  x /= x.frobeniusNorm();
+  const vpColVector y = vpColVector::crossProd(z, x);
+  vpRotationMatrix R;
+  for (unsigned int i = 0; i < 3; ++i) {
+    R[i][0] = x[i];
+    R[i][1] = y[i];
+    R[i][2] = z[i];
+  }
+  const vpRotationMatrix Rroll(vpThetaUVector(0.0, 0.0, roll));
+  return vpHomogeneousMatrix(vpTranslationVector(cx, cy, cz), R * Rroll);
+}
+
+
+// uniform in [lo, hi] from 53 random bits
+double uniformIn(std::mt19937_64 &engine, double lo, double hi)
+{
+  return lo + (hi - lo) * detail::unitFrom53Bits(engine());
+}
+
+
+// a point on circle (1 + index mod circles) * step of the target plane, at a uniform angle
+vpColVector circlePoint(std::mt19937_64 &engine, std::size_t index, int circles, double step)
+{
+  const double radius = step * static_cast<double>(1 + index % static_cast<std::size_t>(circles));
+  const double angle = detail::kPi * symmetricUnit(engine);
+  vpColVector p(4, 0.0);
+  p[0] = radius * std::cos(angle);
+  p[1] = radius * std::sin(angle);
+  p[3] = 1.0;
+  return p;
+}
+
 } // namespace
 
 
@@ -60,14 +107,7 @@ vpColVector LookAtSampler::lookAtPoint(std::size_t index, unsigned int attempt) 
   for (int k = 0; k < 3; ++k) {
     engine(); // the box's three draws come first
   }
-  const double radius =
-      m_ranges.circleStepM * static_cast<double>(1 + index % static_cast<std::size_t>(m_ranges.circles));
-  const double angle = detail::kPi * symmetricUnit(engine);
-  vpColVector p(4, 0.0);
-  p[0] = radius * std::cos(angle);
-  p[1] = radius * std::sin(angle);
-  p[3] = 1.0;
-  return p;
+  return circlePoint(engine, index, m_ranges.circles, m_ranges.circleStepM);
 }
 
 
@@ -81,29 +121,7 @@ sim::Displacement LookAtSampler::draw(std::size_t index, unsigned int attempt, c
   const vpColVector target = cdMo * lookAtPoint(index, attempt);
   engine(); // the look-at angle's draw (lookAtPoint read it from its own copy of the stream)
   const double roll = detail::radians(m_ranges.rollDeg) * symmetricUnit(engine);
-
-  vpColVector z(3), x(3, 0.0);
-  z[0] = target[0] - cx;
-  z[1] = target[1] - cy;
-  z[2] = target[2] - cz;
-  const double distance = z.frobeniusNorm();
-  if (!(distance > 1e-9)) {
-    throw Exception(Exception::Code::InvalidArgument, "look-at sampler: the look-at point is the camera centre");
-  }
-  z /= distance;
-  x[0] = 1.0;
-  x -= vpColVector::dotProd(x, z) * z; // the desired camera's x, orthogonal to the new axis
-  x /= x.frobeniusNorm();
-  const vpColVector y = vpColVector::crossProd(z, x);
-  vpRotationMatrix R;
-  for (unsigned int i = 0; i < 3; ++i) {
-    R[i][0] = x[i];
-    R[i][1] = y[i];
-    R[i][2] = z[i];
-  }
-  const vpRotationMatrix Rroll(vpThetaUVector(0.0, 0.0, roll));
-  const vpHomogeneousMatrix cdMc(vpTranslationVector(cx, cy, cz), R * Rroll);
-  return sim::poseToDisplacement(cdMc);
+  return sim::poseToDisplacement(lookAtPose(cx, cy, cz, target, roll, "look-at sampler"));
 }
 
 
@@ -162,6 +180,70 @@ std::vector<sim::Displacement> readStartsFile(const std::string &path)
     throw Exception(Exception::Code::InvalidArgument, "the starts file " + path + " holds no start");
   }
   return starts;
+}
+
+
+// the ranges must be usable
+HemisphereSampler::HemisphereSampler(const HemisphereRanges &ranges, std::uint64_t seed)
+  : m_ranges(ranges), m_seed(seed)
+{
+  const HemisphereRanges &r = ranges;
+  for (double v : {r.offAxisMinDeg, r.offAxisMaxDeg, r.distanceMinM, r.distanceMaxM, r.circleStepM, r.rollDeg}) {
+    if (!(v >= 0.0) || !std::isfinite(v)) {
+      throw Exception(Exception::Code::InvalidArgument,
+                      "hemisphere sampler: angles, distances and the roll must be finite and >= 0");
+    }
+  }
+  if (!(r.offAxisMinDeg <= r.offAxisMaxDeg && r.offAxisMaxDeg < 90.0)) {
+    throw Exception(Exception::Code::InvalidArgument, "hemisphere sampler: the off-axis range must be A <= B < 90 deg");
+  }
+  if (!(r.distanceMinM <= r.distanceMaxM && r.distanceMinM > 0.0)) {
+    throw Exception(Exception::Code::InvalidArgument, "hemisphere sampler: the distance range must be 0 < D1 <= D2");
+  }
+  if (r.circles < 1) {
+    throw Exception(Exception::Code::InvalidArgument, "hemisphere sampler: needs at least one circle");
+  }
+}
+
+
+// the centre on the hemisphere, the axis through a circle point, x from the desired camera's, the roll
+sim::Displacement HemisphereSampler::draw(std::size_t index, unsigned int attempt,
+                                          const vpHomogeneousMatrix &cdMo) const
+{
+  std::mt19937_64 engine = streamOf(m_seed, index, attempt);
+  const double offAxis = detail::radians(uniformIn(engine, m_ranges.offAxisMinDeg, m_ranges.offAxisMaxDeg));
+  const double azimuth = detail::kPi * symmetricUnit(engine);
+  const double distance = uniformIn(engine, m_ranges.distanceMinM, m_ranges.distanceMaxM);
+  const vpColVector target = cdMo * circlePoint(engine, index, m_ranges.circles, m_ranges.circleStepM);
+  const double roll = detail::radians(m_ranges.rollDeg) * symmetricUnit(engine);
+  const vpColVector c = cameraCentre(offAxis, azimuth, distance, cdMo);
+  return sim::poseToDisplacement(lookAtPose(c[0], c[1], c[2], target, roll, "hemisphere sampler"));
+}
+
+
+// the target's normal on the desired camera's side, and the desired camera's x made orthogonal to it
+vpColVector HemisphereSampler::cameraCentre(double offAxis, double azimuth, double distance,
+                                            const vpHomogeneousMatrix &cdMo)
+{
+  const vpTranslationVector o = cdMo.getTranslationVector();
+  vpColVector n(3), u(3, 0.0), centre(3);
+  double side = 0.0; // the normal's sign that points to the desired camera (the origin)
+  for (unsigned int i = 0; i < 3; ++i) {
+    n[i] = cdMo[i][2]; // the target's z
+    side -= n[i] * o[i];
+  }
+  if (side < 0.0) {
+    n = -n;
+  }
+  u[0] = 1.0;
+  u -= vpColVector::dotProd(u, n) * n;
+  u /= u.frobeniusNorm();
+  const vpColVector v = vpColVector::crossProd(n, u);
+  for (unsigned int i = 0; i < 3; ++i) {
+    centre[i] = o[i] + distance * (std::sin(offAxis) * (std::cos(azimuth) * u[i] + std::sin(azimuth) * v[i]) +
+                                   std::cos(offAxis) * n[i]);
+  }
+  return centre;
 }
 
 } // namespace siftvs::benchmark

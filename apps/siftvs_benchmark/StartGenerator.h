@@ -50,8 +50,9 @@ private:
 //! How random starts are drawn.
 enum class Sampler
 {
-  Uniform, //!< each displacement component uniform within StartRanges (the default)
-  LookAt   //!< the look-at protocol of ViT-VS (LookAtRanges)
+  Uniform,   //!< each displacement component uniform within StartRanges (the default)
+  LookAt,    //!< the look-at protocol of ViT-VS (LookAtRanges)
+  Hemisphere //!< far around the target, off its normal (HemisphereRanges)
 };
 
 } // namespace siftvs::benchmark
@@ -62,8 +63,8 @@ struct siftvs::EnumNames<siftvs::benchmark::Sampler>
 {
   using E = siftvs::benchmark::Sampler;          //!< the enum named
   static constexpr const char *what = "sampler"; //!< for error messages
-  static constexpr std::array<EnumName<E>, 2> table = {
-      {{E::Uniform, "uniform"}, {E::LookAt, "look-at"}}}; //!< one name each
+  static constexpr std::array<EnumName<E>, 3> table = {
+      {{E::Uniform, "uniform"}, {E::LookAt, "look-at"}, {E::Hemisphere, "hemisphere"}}}; //!< one name each
 };
 
 namespace siftvs::benchmark
@@ -112,6 +113,45 @@ public:
 
 private:
   LookAtRanges m_ranges;
+  std::uint64_t m_seed;
+};
+
+//! Where the hemisphere protocol draws.
+struct HemisphereRanges
+{
+  double offAxisMinDeg = 50.0; //!< camera centre: angle from the target's normal, uniform in [min, max], deg
+  double offAxisMaxDeg = 80.0; //!< ... (< 90), deg
+  double distanceMinM = 0.5;   //!< distance from the target's centre, uniform in [min, max], m
+  double distanceMaxM = 0.8;   //!< ..., m
+  int circles = 4;             //!< look-at circles as LookAtRanges'
+  double circleStepM = 0.08;   //!< their radius step, m
+  double rollDeg = 180.0;      //!< roll about the new optical axis uniform in +-rollDeg, deg
+};
+
+/*!
+  \brief Starts far around the target: the camera centre at an off-axis angle uniform in
+  [offAxisMinDeg, offAxisMaxDeg] from the target's normal through its centre (its z, on the desired
+  camera's side), at a uniform azimuth about it (0 towards the desired camera's x) and a distance uniform in
+  [distanceMinM, distanceMaxM] from the centre; then the optical axis, x axis and roll as LookAtSampler's
+  (the axis through a point of its circles). Each start from its own stream as StartGenerator's.
+*/
+class HemisphereSampler
+{
+public:
+  //! \throw siftvs::Exception InvalidArgument for a negative, non-finite or empty range, 90 deg off axis, or no circle.
+  HemisphereSampler(const HemisphereRanges &ranges, std::uint64_t seed);
+
+  //! Attempt \p attempt of start \p index, with the target at \p cdMo in the desired camera frame.
+  sim::Displacement draw(std::size_t index, unsigned int attempt, const vpHomogeneousMatrix &cdMo) const;
+
+  //! The camera centre, desired camera frame (m), at these angles (rad) and distance (m) from the target's centre.
+  static vpColVector cameraCentre(double offAxis, double azimuth, double distance, const vpHomogeneousMatrix &cdMo);
+
+  //! The ranges.
+  const HemisphereRanges &ranges() const { return m_ranges; }
+
+private:
+  HemisphereRanges m_ranges;
   std::uint64_t m_seed;
 };
 

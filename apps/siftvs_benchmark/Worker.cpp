@@ -29,6 +29,9 @@ std::optional<sim::Displacement> StartSource::draw(std::size_t index, unsigned i
   if (m_lookAt) {
     return m_lookAt->draw(index, attempt, cdMo);
   }
+  if (m_hemisphere) {
+    return m_hemisphere->draw(index, attempt, cdMo);
+  }
   if (attempt > 0 || index >= m_starts.size()) {
     return std::nullopt;
   }
@@ -36,14 +39,62 @@ std::optional<sim::Displacement> StartSource::draw(std::size_t index, unsigned i
 }
 
 
-// the servo and a controller per method, with this scene's Z*
-Worker::Worker(const BenchmarkConfig &config) : m_config(config), m_servo(config.servo)
+// the servo and a controller per method, with this scene's Z*; the memory and a route per method
+Worker::Worker(const BenchmarkConfig &config, std::shared_ptr<const perception::VisualMemory> memory)
+  : m_config(config), m_servo(config.servo)
 {
   for (const control::Method &method : config.methods) {
     // one set of settings for every method: each baseline takes what configFor() leaves it
     m_controllers.push_back(m_servo.makeController(control::configFor(method, config.controller)));
   }
+  if (config.keyViews.empty()) {
+    return;
+  }
+  m_memory = memory ? std::move(memory)
+             : config.keyViews.rfind("rings:", 0) == 0
+                 ? experiments::teachRingViews(m_servo, config.servo, experiments::parseRingViews(config.keyViews),
+                                               config.keyViewDepth)
+                 : perception::VisualMemory::load(config.keyViews, config.servo.sift);
+  m_views = experiments::renderedMemoryObserver(m_servo, m_memory, config.servo.match);
+  for (const control::Method &method : config.methods) {
+    const control::ControllerConfig base = control::configFor(method, config.controller);
+    const std::shared_ptr<const perception::VisualMemory> views = m_memory;
+    m_routes.push_back(std::make_unique<control::RouteFollower>(*m_views, [base, views](std::size_t view) {
+      control::ControllerConfig c = base;
+      c.desiredDepth = views->view(view).desiredDepth; // each key view's own Z*
+      return control::makeController(c);
+    }));
+  }
 }
+
+Worker::~Worker() = default;
+
+
+namespace
+{
+
+// "12>4>0"
+std::string routeText(const std::vector<std::size_t> &route)
+{
+  std::string text;
+  for (const std::size_t view : route) {
+    text += (text.empty() ? "" : ">") + std::to_string(view);
+  }
+  return text;
+}
+
+
+// "14-18;30-34"
+std::string handOverText(const std::vector<control::HandOver> &handOvers)
+{
+  std::string text;
+  for (const control::HandOver &h : handOvers) {
+    text += (text.empty() ? "" : ";") + std::to_string(h.start) + "-" + std::to_string(h.end < 0 ? h.start : h.end);
+  }
+  return text;
+}
+
+} // namespace
 
 
 // redraw until the robot reaches it
@@ -103,15 +154,26 @@ std::optional<RunRow> Worker::run(const PreparedStart &start, std::size_t method
     m_ideal->reseed(seed);
     observer = m_ideal.get();
   }
-  const control::LoopOutcome outcome =
-      m_servo.run(start.start, *m_controllers[method], options, listeners, seed, observer);
+  control::TwistController *controller = m_controllers[method].get();
+  control::RouteFollower *route = m_routes.empty() ? nullptr : m_routes[method].get();
+  if (route != nullptr) {
+    route->reset();
+    observer = &route->observer();
+    controller = &route->controller();
+  }
+  const control::LoopOutcome outcome = m_servo.run(start.start, *controller, options, listeners, seed, observer);
   if (outcome.reason == control::StopReason::Interrupted) {
     return std::nullopt;
   }
   if (!scorer.scored()) { // the start pose was refused inside run()
     return unscored(outcome.message);
   }
-  return RunRow::fromScore(start.index, name, start.start, start.redraws, scorer.score());
+  RunRow row = RunRow::fromScore(start.index, name, start.start, start.redraws, scorer.score());
+  if (route != nullptr) {
+    row.route = routeText(route->route());
+    row.handOvers = handOverText(route->handOvers());
+  }
+  return row;
 }
 
 } // namespace siftvs::benchmark

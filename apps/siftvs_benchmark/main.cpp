@@ -3,6 +3,7 @@
 // `siftvs_benchmark merge DIR... --out DIR` merges shards.
 // Exit status: 0 done, 130 interrupted (what is done is written; run again to resume), 1 runtime
 // error, 2 bad arguments.
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
@@ -33,8 +34,12 @@ struct BenchmarkFlags
   std::string methods = "decoupled:full,decoupled:one-to-one,coupled:full,points,moments";
   std::string shard = "1/1";
   std::vector<double> boxM;
+  std::string offAxisDeg; // "A:B"
+  std::string distanceM;  // "D1:D2"
   bool noFigures = false;
-  CLI::Option *rollDeg = nullptr; // given: the look-at sampler's roll too
+  CLI::Option *rollDeg = nullptr;    // given: the look-at and hemisphere samplers' roll too
+  CLI::Option *circles = nullptr;    // given: the hemisphere sampler's too
+  CLI::Option *circleStep = nullptr; // given: the hemisphere sampler's too
 };
 
 
@@ -44,17 +49,26 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
   app.add_option("--starts", c.starts, "number of random starts")->check(CLI::PositiveNumber);
   app.add_option("--sampler", c.sampler,
                  "uniform (each displacement component within its range) | look-at (ViT-VS: a camera centre in a "
-                 "box, its axis through a point on circles about the target's centre, then a roll)")
+                 "box, its axis through a point on circles about the target's centre, then a roll) | hemisphere "
+                 "(the camera centre off the target's normal by --off-axis-deg, at --distance-m, its axis and roll "
+                 "as look-at's)")
       ->transform(siftvs::apps::choices<siftvs::benchmark::Sampler>());
   app.add_option("--box-m", flags.boxM,
                  "look-at: the box of camera centres, X Y Z (m, desired camera axes; default "
                  "1.2 1.2 0.3)")
       ->expected(3)
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--circles", c.lookAt.circles, "look-at: circles the axis aims at (default 4)")
-      ->check(CLI::Range(1, 1000));
-  app.add_option("--circle-step-m", c.lookAt.circleStepM, "look-at: radius step of the circles, m (default 0.08)")
-      ->check(CLI::NonNegativeNumber);
+  flags.circles =
+      app.add_option("--circles", c.lookAt.circles, "look-at, hemisphere: circles the axis aims at (default 4)")
+          ->check(CLI::Range(1, 1000));
+  flags.circleStep = app.add_option("--circle-step-m", c.lookAt.circleStepM,
+                                    "look-at, hemisphere: radius step of the circles, m (default 0.08)")
+                         ->check(CLI::NonNegativeNumber);
+  app.add_option(
+      "--off-axis-deg", flags.offAxisDeg,
+      "hemisphere: A:B, the camera centre's angle from the target's normal, uniform in [A, B] deg (default 50:80)");
+  app.add_option("--distance-m", flags.distanceM,
+                 "hemisphere: D1:D2, its distance from the target's centre, uniform in [D1, D2] m (default 0.5:0.8)");
   app.add_option("--seed", c.seed, "seed of the starts (and of RANSAC): the same starts on any machine");
   app.add_option("--translation-mm", c.ranges.translationMm, "dx, dy, dz uniform in +-T mm")
       ->check(CLI::NonNegativeNumber);
@@ -66,6 +80,25 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
   app.add_option("--starts-file", c.startsFile, "CSV of starts, one \"dx dy dz rx ry rz\" (mm, deg) per line")
       ->check(CLI::ExistingFile);
   app.add_option("--max-redraws", c.maxRedraws, "draws of one start the robot may refuse before giving up");
+  app.add_option("--key-views", c.keyViews,
+                 "servo through a visual memory: rings:E1,E2,...:N teaches key views on rings (off-axis angles in "
+                 "deg, N per ring, plus the goal), DIR loads a saved one (OUT/memory of an earlier run)");
+  app.add_option("--key-view-depth", c.keyViewDepth,
+                 "Z* of the taught key views: teach (from the teach poses and the goal's Z*) | scale (from the SIFT "
+                 "scales along the graph)")
+      ->transform(siftvs::apps::choices<siftvs::experiments::KeyViewDepth>());
+}
+
+
+// "A:B" -> A, B (finite numbers)
+void parseRange(const std::string &text, const char *flag, double &lo, double &hi)
+{
+  std::istringstream in(text);
+  char colon = 0;
+  if (!(in >> lo >> colon >> hi) || colon != ':' || !in.eof() || !std::isfinite(lo) || !std::isfinite(hi)) {
+    throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument,
+                            std::string(flag) + " must be A:B, two numbers, e.g. 50:80");
+  }
 }
 
 
@@ -147,6 +180,19 @@ void finishConfig(BenchmarkConfig &config, const BenchmarkFlags &flags, const si
   }
   if (flags.rollDeg->count() > 0) {
     config.lookAt.rollDeg = config.ranges.rollDeg;
+    config.hemisphere.rollDeg = config.ranges.rollDeg;
+  }
+  if (flags.circles->count() > 0) {
+    config.hemisphere.circles = config.lookAt.circles;
+  }
+  if (flags.circleStep->count() > 0) {
+    config.hemisphere.circleStepM = config.lookAt.circleStepM;
+  }
+  if (!flags.offAxisDeg.empty()) {
+    parseRange(flags.offAxisDeg, "--off-axis-deg", config.hemisphere.offAxisMinDeg, config.hemisphere.offAxisMaxDeg);
+  }
+  if (!flags.distanceM.empty()) {
+    parseRange(flags.distanceM, "--distance-m", config.hemisphere.distanceMinM, config.hemisphere.distanceMaxM);
   }
   config.figureScript = flags.noFigures ? "" : siftvs::apps::scriptBesidePlotScript("benchmark_figures.py");
   siftvs::benchmark::validate(config);

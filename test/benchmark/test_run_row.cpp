@@ -40,6 +40,8 @@ RunRow sample(std::size_t index, const std::string &method)
   r.meanMatches = 812.3333333333334;
   r.redraws = 2;
   r.medianTimes = {1.5, 12.25, 3.0, 0.5, 0.2, 0.05};
+  r.route = "12>4>0";
+  r.handOvers = "14-18;30-34";
   return r;
 }
 
@@ -59,6 +61,8 @@ TEST(RunRow, RoundTripsExactly)
   EXPECT_EQ(back.meanMatches, r.meanMatches);
   EXPECT_EQ(back.redraws, 2u);
   EXPECT_TRUE(back.vitvsSuccess);
+  EXPECT_EQ(back.route, "12>4>0");
+  EXPECT_EQ(back.handOvers, "14-18;30-34");
   EXPECT_EQ(back.stopMessage, "joint limit reached on J3: at 1.2, \"upper\" limit 2.05 next line");
   EXPECT_NE(line.find("\"joint limit reached on J3: at 1.2, \"\"upper\"\" limit"), std::string::npos) << line;
   RunRow empty = r;
@@ -93,6 +97,10 @@ TEST(RunRow, BadRowsAreRefused)
   unclosed.pop_back();
   unclosed.pop_back(); // the message's closing quote
   EXPECT_THROW(parseRow(unclosed), Exception);
+  std::string badRoute = out.str();
+  badRoute.pop_back();
+  badRoute.replace(badRoute.find("12>4>0"), 6, "12>x>0");
+  EXPECT_THROW(parseRow(badRoute), Exception);
   const test::TemporaryDirectory dir("run_rows");
   std::ofstream((dir / "runs.csv").string()) << "not,the,header\n";
   EXPECT_THROW(readRuns((dir / "runs.csv").string()), Exception);

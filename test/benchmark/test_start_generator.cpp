@@ -185,7 +185,72 @@ TEST(LookAtSampler, ReproducibleAndChecked)
   EXPECT_THROW(LookAtSampler(bad, 1), Exception);
   EXPECT_EQ(parseName<Sampler>(toString(Sampler::LookAt)), Sampler::LookAt);
   EXPECT_EQ(parseName<Sampler>(toString(Sampler::Uniform)), Sampler::Uniform);
-  EXPECT_THROW(parseName<Sampler>("hemisphere"), Exception);
+  EXPECT_EQ(parseName<Sampler>(toString(Sampler::Hemisphere)), Sampler::Hemisphere);
+  EXPECT_THROW(parseName<Sampler>("sphere"), Exception);
+}
+
+TEST(HemisphereSampler, CentresOffTheNormalAtTheirDistanceAxesThroughTheCircles)
+{
+  const HemisphereRanges ranges; // 50-80 deg, 0.5-0.8 m, roll 180, circles of 8-32 cm
+  const HemisphereSampler sampler(ranges, 13);
+  const vpHomogeneousMatrix cdMo = posterAhead() * vpHomogeneousMatrix(0.05, -0.02, 0.0, 0.1, -0.05, 0.3);
+  const vpHomogeneousMatrix oMcd = cdMo.inverse();
+  double lowAngle = 90, highAngle = 0, lowDistance = 1, highDistance = 0;
+  int azimuthQuadrants[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < 1000; ++i) {
+    const vpHomogeneousMatrix oMc = oMcd * sim::displacementToPose(sampler.draw(i, 0, cdMo));
+    // the camera centre in the target frame: its normal is the target's z towards the desired camera
+    const vpTranslationVector c = oMc.getTranslationVector();
+    const double normalSide = oMcd[2][3] > 0 ? 1.0 : -1.0;
+    const double distance = c.frobeniusNorm();
+    const double angle = std::acos(normalSide * c[2] / distance) * 180.0 / M_PI;
+    ASSERT_GE(angle, ranges.offAxisMinDeg - 1e-6) << i;
+    ASSERT_LE(angle, ranges.offAxisMaxDeg + 1e-6) << i;
+    ASSERT_GE(distance, ranges.distanceMinM - kGeometryTolerance) << i;
+    ASSERT_LE(distance, ranges.distanceMaxM + kGeometryTolerance) << i;
+    lowAngle = std::min(lowAngle, angle);
+    highAngle = std::max(highAngle, angle);
+    lowDistance = std::min(lowDistance, distance);
+    highDistance = std::max(highDistance, distance);
+    ++azimuthQuadrants[(c[0] >= 0 ? 0 : 1) + (c[1] >= 0 ? 0 : 2)];
+    // the optical axis meets the target plane, in front of the camera, on start i's circle
+    const double s = -c[2] / oMc[2][2];
+    ASSERT_GT(s, 0.0) << i;
+    const double px = c[0] + s * oMc[0][2], py = c[1] + s * oMc[1][2];
+    EXPECT_NEAR(std::hypot(px, py), 0.08 * static_cast<double>(1 + i % 4), kGeometryTolerance) << i;
+  }
+  EXPECT_LT(lowAngle, 50.5);
+  EXPECT_GT(highAngle, 79.5);
+  EXPECT_LT(lowDistance, 0.51);
+  EXPECT_GT(highDistance, 0.79);
+  for (int q : azimuthQuadrants) {
+    EXPECT_GT(q, 200); // every side of the target, about a quarter each
+  }
+}
+
+TEST(HemisphereSampler, ReproducibleAndChecked)
+{
+  const HemisphereSampler a(HemisphereRanges{}, 7), b(HemisphereRanges{}, 7), other(HemisphereRanges{}, 8);
+  for (std::size_t i = 0; i < 20; ++i) {
+    EXPECT_EQ(components(a.draw(i, 0, posterAhead())), components(b.draw(i, 0, posterAhead())));
+    EXPECT_NE(components(a.draw(i, 0, posterAhead())), components(other.draw(i, 0, posterAhead())));
+    EXPECT_NE(components(a.draw(i, 0, posterAhead())), components(a.draw(i, 1, posterAhead())));
+  }
+  HemisphereRanges bad;
+  bad.offAxisMaxDeg = 90.0;
+  EXPECT_THROW(HemisphereSampler(bad, 1), Exception);
+  bad = HemisphereRanges{};
+  bad.offAxisMinDeg = 85.0; // above the maximum
+  EXPECT_THROW(HemisphereSampler(bad, 1), Exception);
+  bad = HemisphereRanges{};
+  bad.distanceMinM = 0.0;
+  EXPECT_THROW(HemisphereSampler(bad, 1), Exception);
+  bad = HemisphereRanges{};
+  bad.circles = 0;
+  EXPECT_THROW(HemisphereSampler(bad, 1), Exception);
+  bad = HemisphereRanges{};
+  bad.rollDeg = std::nan("");
+  EXPECT_THROW(HemisphereSampler(bad, 1), Exception);
 }
 
 } // namespace
