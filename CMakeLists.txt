@@ -27,7 +27,7 @@ include(siftvsLibrary)
 
 # ViSP's config imports non-namespaced targets; the Debian multiarch include directory is only
 # reachable through VISP_INCLUDE_DIRS (see docs), so both are used.
-find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot)
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot visp_vision)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # src/common: the small internal helpers (Numeric.h) every library and program shares; build tree only

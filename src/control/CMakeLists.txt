@@ -1,11 +1,12 @@
 # siftvs::control: the controllers (the paper's schemes through MomentServo, ViSP's point IBVS and
 # image moments), the robot and observer interfaces, the one servo loop and its scoring. ViSP and
-# Eigen only: no MuJoCo, no OpenCV.
+# Eigen only: no MuJoCo, no OpenCV (ViSP's vision module for the homography of a route's legs).
 siftvs_add_library(control SOURCES
   ControllerFactory.cpp
   ImageMomentsController.cpp
   LoopOutcome.cpp
   MomentController.cpp
+  PlaneHomographyController.cpp
   PointIbvsController.cpp
   Robot.cpp
   RouteFollower.cpp
@@ -15,4 +16,4 @@ siftvs_add_library(control SOURCES
   ViewGraph.cpp
   VispTaskController.cpp
 )
-target_link_libraries(siftvs_control PUBLIC siftvs::features visp_vs visp_robot)
+target_link_libraries(siftvs_control PUBLIC siftvs::features visp_vs visp_robot visp_vision)

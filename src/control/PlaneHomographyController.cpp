@@ -1,0 +1,124 @@
+#include <siftvs/control/PlaneHomographyController.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/vision/vpHomography.h>
+
+#include <siftvs/Exception.h>
+
+namespace siftvs::control
+{
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+// ms since t
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+
+// all finite and > 0
+bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
+
+} // namespace
+
+
+// n* and d* from the inverse-depth plane: (A, B, C) = n / d
+PlaneHomographyController::PlaneHomographyController(const PlaneDepth &desiredPlane, double gain, double maxLinear,
+                                                     double maxAngular)
+  : m_gain(gain), m_maxLinear(maxLinear), m_maxAngular(maxAngular)
+{
+  const double norm =
+      std::sqrt(desiredPlane.A * desiredPlane.A + desiredPlane.B * desiredPlane.B + desiredPlane.C * desiredPlane.C);
+  if (!(std::isfinite(norm) && desiredPlane.C > 0.0)) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "PlaneHomographyController: the desired plane must be finite and in front of the camera (C > 0)");
+  }
+  if (!(positiveFinite(gain) && positiveFinite(maxLinear) && positiveFinite(maxAngular))) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "PlaneHomographyController: the gain and the speed limits must be finite and > 0");
+  }
+  m_normal[0] = desiredPlane.A / norm;
+  m_normal[1] = desiredPlane.B / norm;
+  m_normal[2] = desiredPlane.C / norm;
+  m_distance = 1.0 / norm;
+}
+
+
+// the homography, its decomposition with the known normal, the PBVS twist within the limits
+const vpColVector &PlaneHomographyController::computeControlLaw(const Correspondences &correspondences)
+{
+  const auto t0 = Clock::now();
+  if (correspondences.size() < kMinCorrespondences) {
+    throw Exception(Exception::Code::TooFewCorrespondences,
+                    "PlaneHomographyController: " + std::to_string(correspondences.size()) +
+                        " correspondences, need >= " + std::to_string(kMinCorrespondences));
+  }
+  m_xd.clear();
+  m_yd.clear();
+  m_xc.clear();
+  m_yc.clear();
+  for (const Correspondence &c : correspondences) {
+    if (!(std::isfinite(c.current.x) && std::isfinite(c.current.y) && std::isfinite(c.desired.x) &&
+          std::isfinite(c.desired.y))) {
+      throw Exception(Exception::Code::InvalidValue, "PlaneHomographyController: a correspondence is not finite");
+    }
+    m_xd.push_back(c.desired.x);
+    m_yd.push_back(c.desired.y);
+    m_xc.push_back(c.current.x);
+    m_yc.push_back(c.current.y);
+  }
+  vpRotationMatrix cRd;
+  vpTranslationVector ctd; // over d*
+  try {
+    vpHomography cHd;
+    vpHomography::DLT(m_xd, m_yd, m_xc, m_yc, cHd, true);
+    vpColVector n;
+    cHd.computeDisplacement(m_normal, cRd, ctd, n);
+  }
+  catch (const vpException &e) {
+    throw Exception(Exception::Code::DegeneratePointSet,
+                    std::string("PlaneHomographyController: no homography: ") + e.getStringMessage());
+  }
+  const vpRotationMatrix dRc = cRd.t();
+  const vpThetaUVector thetaU(dRc);
+  m_timings.features = msSince(t0);
+  const auto t1 = Clock::now();
+  double linear = 0.0, angular = 0.0;
+  for (unsigned int i = 0; i < 3; ++i) {
+    const double t = ctd[i] * m_distance; // c_t_c*, m
+    m_twist[i] = m_gain * t;
+    m_twist[i + 3] = -m_gain * thetaU[i];
+    linear += m_twist[i] * m_twist[i];
+    angular += m_twist[i + 3] * m_twist[i + 3];
+  }
+  // c*_t_c = -c*_R_c c_t_c*
+  for (unsigned int i = 0; i < 3; ++i) {
+    m_error[i] = -(dRc[i][0] * ctd[0] + dRc[i][1] * ctd[1] + dRc[i][2] * ctd[2]) * m_distance;
+    m_error[i + 3] = thetaU[i];
+  }
+  linear = std::sqrt(linear);
+  angular = std::sqrt(angular);
+  if (!(std::isfinite(linear) && std::isfinite(angular))) {
+    throw Exception(Exception::Code::DegeneratePointSet, "PlaneHomographyController: the decomposition is not finite");
+  }
+  const double scale = std::min(
+      {1.0, linear > m_maxLinear ? m_maxLinear / linear : 1.0, angular > m_maxAngular ? m_maxAngular / angular : 1.0});
+  for (unsigned int i = 0; i < 6; ++i) {
+    m_twist[i] *= scale;
+  }
+  m_timings.control = msSince(t1);
+  return m_twist;
+}
+
+
+// the rows of error()
+std::vector<std::string> PlaneHomographyController::featureNames() const
+{
+  return {"t_x", "t_y", "t_z", "theta_u_x", "theta_u_y", "theta_u_z"};
+}
+
+} // namespace siftvs::control
