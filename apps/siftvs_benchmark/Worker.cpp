@@ -57,13 +57,8 @@ Worker::Worker(const BenchmarkConfig &config, std::shared_ptr<const perception::
                  : perception::VisualMemory::load(config.keyViews, config.servo.sift);
   m_views = experiments::renderedMemoryObserver(m_servo, m_memory, config.servo.match);
   for (const control::Method &method : config.methods) {
-    const control::ControllerConfig base = control::configFor(method, config.controller);
-    const std::shared_ptr<const perception::VisualMemory> views = m_memory;
-    m_routes.push_back(std::make_unique<control::RouteFollower>(*m_views, [base, views](std::size_t view) {
-      control::ControllerConfig c = base;
-      c.desiredDepth = views->view(view).desiredDepth; // each key view's own Z*
-      return control::makeController(c);
-    }));
+    m_routes.push_back(std::make_unique<control::RouteFollower>(
+        *m_views, perception::routeControllers(m_memory, control::configFor(method, config.controller))));
   }
 }
 

@@ -164,7 +164,8 @@ std::shared_ptr<const perception::VisualMemory> teachRingViews(SimulatedServo &s
     const vpHomogeneousMatrix wMk = servo.scene().cameraPose(); // what the robot reports
     copyInto(servo.observer().renderGray(false), view.image);
     view.wMc = wMk;
-    view.desiredDepth = perception::desiredDepthFromPoses(wMgoal, servo.desiredDepth(), wMk);
+    view.plane = perception::desiredPlaneFromPoses(wMgoal, servo.desiredDepth(), wMk);
+    view.desiredDepth = 1.0 / view.plane->C;
     views.push_back(std::move(view));
   }
   servo.moveToStart(sim::Displacement());

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <siftvs/Exception.h>
+#include <siftvs/control/PlaneHomographyController.h>
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "ImageInput.h"
@@ -219,6 +220,26 @@ void MemoryObserver::reset()
       matcher->resetTracking();
     }
   }
+}
+
+
+// the method for the goal, the plane's homography for the intermediate views that have one
+control::RouteFollower::ControllerFactory routeControllers(std::shared_ptr<const VisualMemory> memory,
+                                                           const control::ControllerConfig &config)
+{
+  if (!memory) {
+    throw Exception(Exception::Code::InvalidArgument, "routeControllers: no memory");
+  }
+  return [memory, config](std::size_t view) -> std::unique_ptr<control::TwistController> {
+    const KeyView &k = memory->view(view);
+    if (view != memory->goal() && k.plane) {
+      return std::make_unique<control::PlaneHomographyController>(*k.plane, config.gain, config.maxLinear,
+                                                                  config.maxAngular);
+    }
+    control::ControllerConfig c = config;
+    c.desiredDepth = k.desiredDepth;
+    return control::makeController(c);
+  };
 }
 
 } // namespace siftvs::perception

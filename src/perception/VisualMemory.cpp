@@ -233,6 +233,10 @@ std::shared_ptr<const VisualMemory> VisualMemory::load(const std::string &direct
       if (v.contains("wMc") && !v.at("wMc").is_null()) {
         view.wMc = poseFrom(v.at("wMc"), where);
       }
+      if (v.contains("plane") && !v.at("plane").is_null()) {
+        const nlohmann::json &a = v.at("plane");
+        view.plane = PlaneDepth{a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()};
+      }
       if (view.image.getWidth() != width || view.image.getHeight() != height) {
         fail(Exception::Code::InvalidArgument, where + ": " + v.at("image").get<std::string>() + " is not " +
                                                    std::to_string(width) + "x" + std::to_string(height));
@@ -284,9 +288,11 @@ void VisualMemory::save(const std::string &directory) const
     if (!written) {
       fail(Exception::Code::IoError, "cannot write " + path.string());
     }
-    views.push_back({{"image", imageName(i)},
-                     {"desired_depth_m", v.desiredDepth},
-                     {"wMc", v.wMc ? poseJson(*v.wMc) : nlohmann::json(nullptr)}});
+    views.push_back(
+        {{"image", imageName(i)},
+         {"desired_depth_m", v.desiredDepth},
+         {"wMc", v.wMc ? poseJson(*v.wMc) : nlohmann::json(nullptr)},
+         {"plane", v.plane ? nlohmann::json::array({v.plane->A, v.plane->B, v.plane->C}) : nlohmann::json(nullptr)}});
   }
   nlohmann::json links = nlohmann::json::array();
   for (const control::ViewLink &l : m_graph.links()) {
@@ -392,17 +398,17 @@ std::shared_ptr<const VisualMemory> VisualMemory::withDesiredDepths(const std::v
 }
 
 
-// the goal's plane z = Z*_g, met along the key view's optical axis
-double desiredDepthFromPoses(const vpHomogeneousMatrix &wMgoal, double goalDepth, const vpHomogeneousMatrix &wMview)
+// the goal's plane z = Z*_g in the key view's frame
+PlaneDepth desiredPlaneFromPoses(const vpHomogeneousMatrix &wMgoal, double goalDepth, const vpHomogeneousMatrix &wMview)
 {
   const vpHomogeneousMatrix gMk = wMgoal.inverse() * wMview;
-  const double rzz = gMk[2][2];
-  const double depth = (goalDepth - gMk[2][3]) / rzz;
-  if (!(std::isfinite(depth) && depth > 0.0 && rzz > 0.0)) {
+  const double d = goalDepth - gMk[2][3];
+  const PlaneDepth plane{gMk[2][0] / d, gMk[2][1] / d, gMk[2][2] / d}; // n_k = R^T e_z: the third row of R
+  if (!(std::isfinite(plane.C) && plane.C > 0.0 && d > 0.0)) {
     throw Exception(Exception::Code::InvalidValue,
-                    "desiredDepthFromPoses: the key view's optical axis does not meet the goal's plane in front of it");
+                    "desiredPlaneFromPoses: the key view's optical axis does not meet the goal's plane in front of it");
   }
-  return depth;
+  return plane;
 }
 
 } // namespace siftvs::perception

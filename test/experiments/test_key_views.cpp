@@ -2,7 +2,7 @@
 // target's centre from the goal's distance at their off-axis angles, the taught memory's Z* are the
 // teach poses' (and the SIFT scales' within 10 % up to 30 deg off the normal, short beyond), and from
 // 75 deg off the poster's normal, where one reference matches nothing, the route through the memory
-// ends within 0.5 mm (disabled: not yet).
+// ends within 0.5 mm (the intermediate legs on their plane's homography, the last on the paper's features).
 #include <cmath>
 #include <string>
 
@@ -80,6 +80,8 @@ TEST(TeachRingViews, DepthsFromTheTeachPosesAndFromTheScales)
     // each looks at the centre from the goal's distance: Z* = that distance
     EXPECT_NEAR(taught->view(i).desiredDepth, servo.desiredDepth(), 1e-6) << i;
     EXPECT_TRUE(taught->view(i).wMc.has_value());
+    ASSERT_TRUE(taught->view(i).plane.has_value());
+    EXPECT_NEAR(1.0 / taught->view(i).plane->C, taught->view(i).desiredDepth, 1e-12);
   }
   EXPECT_GE(taught->graph().links().size(), 8u); // every ring view links to a neighbour at least
   // from the SIFT scales: within 10 % on the 30 deg ring; 60 deg off the normal the foreshortened
@@ -104,10 +106,7 @@ TEST(TeachRingViews, DepthsFromTheTeachPosesAndFromTheScales)
 sim::Displacement farStart() { return sim::Displacement{577.155, -484.290, 398.121, -70.3150, -36.1974, 60.0}; }
 
 
-// Disabled while issue 18 is open: the route is found (localized at a 70 deg key view, 92 matches),
-// but the first leg, to that oblique view, loses the target (the paper's features assume a desired
-// view near fronto-parallel; docs/large-views.md).
-TEST(TeachRingViews, DISABLED_FromFarOffTheNormalOnlyTheMemoryConverges)
+TEST(TeachRingViews, FromFarOffTheNormalOnlyTheMemoryConverges)
 {
   SimulatedServo servo(poster());
   control::ControllerConfig config = control::configFor(control::Method::parse("decoupled:full"), {});
@@ -123,11 +122,7 @@ TEST(TeachRingViews, DISABLED_FromFarOffTheNormalOnlyTheMemoryConverges)
 
   const auto memory = teachRingViews(servo, poster(), parseRingViews("rings:25,50,70:8"), KeyViewDepth::Teach);
   const auto views = renderedMemoryObserver(servo, memory, poster().match);
-  control::RouteFollower route(*views, [&](std::size_t view) {
-    control::ControllerConfig c = config;
-    c.desiredDepth = memory->view(view).desiredDepth;
-    return control::makeController(c);
-  });
+  control::RouteFollower route(*views, perception::routeControllers(memory, config));
   control::RunScorer score;
   const control::LoopOutcome through =
       servo.run(farStart(), route.controller(), options, {&score}, 1, &route.observer());

@@ -124,6 +124,7 @@ TEST(VisualMemory, SavesAndLoadsUnchanged)
   std::vector<KeyView> views = s.views();
   vpHomogeneousMatrix pose(0.1, -0.2, 0.3, 0.01, 0.02, -0.03);
   views[1].wMc = pose;
+  views[1].plane = PlaneDepth{0.5, -0.25, 1.0 / 0.7};
   views[1].desiredDepth = 0.7;
   const auto memory = VisualMemory::build(views, 2, s.cam);
   const std::filesystem::path dir = freshDirectory("roundtrip");
@@ -139,6 +140,7 @@ TEST(VisualMemory, SavesAndLoadsUnchanged)
     EXPECT_TRUE(sameImage(loaded->view(i).image, memory->view(i).image)) << i; // PNG is lossless
     EXPECT_DOUBLE_EQ(loaded->view(i).desiredDepth, memory->view(i).desiredDepth);
     EXPECT_EQ(loaded->view(i).wMc.has_value(), i == 1);
+    EXPECT_EQ(loaded->view(i).plane.has_value(), i == 1);
     EXPECT_EQ(loaded->reference(i)->size(), memory->reference(i)->size()); // SIFT is deterministic
   }
   for (unsigned int r = 0; r < 4; ++r) {
@@ -146,6 +148,9 @@ TEST(VisualMemory, SavesAndLoadsUnchanged)
       EXPECT_NEAR((*loaded->view(1).wMc)[r][c], pose[r][c], 1e-12);
     }
   }
+  EXPECT_DOUBLE_EQ(loaded->view(1).plane->A, 0.5);
+  EXPECT_DOUBLE_EQ(loaded->view(1).plane->B, -0.25);
+  EXPECT_DOUBLE_EQ(loaded->view(1).plane->C, 1.0 / 0.7);
   ASSERT_EQ(loaded->graph().links().size(), memory->graph().links().size());
   for (std::size_t k = 0; k < memory->graph().links().size(); ++k) {
     const control::ViewLink &a = memory->graph().links()[k];
@@ -262,7 +267,7 @@ TEST(VisualMemory, BuildRefusesWhatItCannotUse)
 }
 
 
-TEST(DesiredDepthFromPoses, MeetsTheGoalsPlaneAlongTheAxis)
+TEST(DesiredPlaneFromPoses, TheGoalsPlaneInTheKeyViewsFrame)
 {
   const vpHomogeneousMatrix wMgoal(0.2, 0.1, 0.0, 0.0, 0.0, 0.0);
   const double Z = 0.6;
@@ -270,12 +275,17 @@ TEST(DesiredDepthFromPoses, MeetsTheGoalsPlaneAlongTheAxis)
     const double b = vpMath::rad(degrees);
     // the goal's camera orbited about its y axis around the point Z ahead: looks at that point from Z
     const vpHomogeneousMatrix gMk(-Z * std::sin(b), 0.0, Z - Z * std::cos(b), 0.0, b, 0.0);
-    EXPECT_NEAR(desiredDepthFromPoses(wMgoal, Z, wMgoal * gMk), Z, 1e-12) << degrees;
+    const PlaneDepth plane = desiredPlaneFromPoses(wMgoal, Z, wMgoal * gMk);
+    EXPECT_NEAR(1.0 / plane.C, Z, 1e-12) << degrees;
+    // the plane's distance: Z cos(orbit), its normal's tilt from the axis the orbit
+    const double norm = std::sqrt(plane.A * plane.A + plane.B * plane.B + plane.C * plane.C);
+    EXPECT_NEAR(1.0 / norm, Z * std::cos(b), 1e-12) << degrees;
+    EXPECT_NEAR(plane.C / norm, std::cos(b), 1e-12) << degrees;
   }
   // moved 0.1 m back along its own axis: 0.1 m deeper
-  EXPECT_NEAR(desiredDepthFromPoses(wMgoal, Z, wMgoal * vpHomogeneousMatrix(0, 0, -0.1, 0, 0, 0)), 0.7, 1e-12);
+  EXPECT_NEAR(1.0 / desiredPlaneFromPoses(wMgoal, Z, wMgoal * vpHomogeneousMatrix(0, 0, -0.1, 0, 0, 0)).C, 0.7, 1e-12);
   // turned away from the plane
-  EXPECT_THROW(desiredDepthFromPoses(wMgoal, Z, wMgoal * vpHomogeneousMatrix(0, 0, 0, 0, vpMath::rad(100.0), 0)),
+  EXPECT_THROW(desiredPlaneFromPoses(wMgoal, Z, wMgoal * vpHomogeneousMatrix(0, 0, 0, 0, vpMath::rad(100.0), 0)),
                Exception);
 }
 

@@ -24,7 +24,7 @@ namespace siftvs::experiments
 //! Where each key view's Z* comes from.
 enum class KeyViewDepth
 {
-  Teach, //!< the teach pose the robot reported and the goal's Z* (perception::desiredDepthFromPoses)
+  Teach, //!< the teach pose the robot reported and the goal's Z* (perception::desiredPlaneFromPoses)
   Scale  //!< the SIFT scales along the graph from the goal (perception::VisualMemory::scaleDepths)
 };
 

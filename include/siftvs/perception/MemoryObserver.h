@@ -14,7 +14,9 @@
 #include <opencv2/core/mat.hpp>
 #include <visp3/core/vpImage.h>
 
+#include <siftvs/control/ControllerFactory.h>
 #include <siftvs/control/Observer.h>
+#include <siftvs/control/RouteFollower.h>
 #include <siftvs/perception/Options.h>
 #include <siftvs/perception/VisualMemory.h>
 
@@ -85,6 +87,17 @@ private:
   class Impl;
   std::unique_ptr<Impl> m_impl; // never null
 };
+
+/*!
+  \brief The controllers of a route through \p memory, as control::RouteFollower makes them: the goal view
+  gets \p config's method with the goal's Z* (the precision of the last leg is the method's); an intermediate
+  view with a plane (KeyView::plane, from the teach) gets a control::PlaneHomographyController on it, with
+  \p config's gain and speed limits (servoing to a view far from fronto-parallel, which the paper's features
+  cannot); one without a plane gets \p config's method with its own Z*.
+  \throw siftvs::Exception (InvalidArgument) for a null memory; the factory throws as makeController().
+*/
+control::RouteFollower::ControllerFactory routeControllers(std::shared_ptr<const VisualMemory> memory,
+                                                           const control::ControllerConfig &config);
 
 } // namespace siftvs::perception
 

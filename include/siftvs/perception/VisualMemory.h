@@ -16,6 +16,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpImage.h>
 
+#include <siftvs/PlaneDepth.h>
 #include <siftvs/control/ViewGraph.h>
 #include <siftvs/perception/Options.h>
 
@@ -28,14 +29,16 @@ class Reference;
   \brief One key view: an image of the target from a taught pose, and the depth its controller needs.
 
   desiredDepth is Z* of the view: the target's depth along its optical axis, m (for the goal view the
-  same Z* as a single-reference servo; for the others, from the teach poses, see desiredDepthFromPoses(), or
-  from the SIFT scales, see VisualMemory::scaleDepths()).
+  same Z* as a single-reference servo; for the others, from the teach poses, see desiredPlaneFromPoses(), or
+  from the SIFT scales, see VisualMemory::scaleDepths()). plane, when the teach poses are known, is the
+  target's plane in the view's camera frame, what routeControllers() servoes the intermediate views with.
 */
 struct KeyView
 {
   vpImage<unsigned char> image;           //!< grey levels, the size of every current image
   double desiredDepth = 0.0;              //!< Z*, m, > 0
   std::optional<vpHomogeneousMatrix> wMc; //!< the camera pose the arm reported at the teach (world frame, m), if known
+  std::optional<PlaneDepth> plane;        //!< the target's plane in this view's camera frame (1/m), if known
 };
 
 /*!
@@ -125,13 +128,15 @@ private:
 };
 
 /*!
-  \brief Z* of a key view from its teach pose: the depth, along its optical axis, of the plane the goal
-  view sees fronto-parallel at \p goalDepth (m). With \f$ {}^{g}\mathbf M_{k} \f$ the key view in the goal
-  camera's frame, the plane \f$ z_g = Z^*_g \f$ meets the key view's axis at
-  \f$ Z^*_k = (Z^*_g - t_z) / r_{zz} \f$ (\f$ t_z \f$, \f$ r_{zz} \f$ of \f$ {}^{g}\mathbf M_{k} \f$).
+  \brief The target's plane in a key view's camera frame from its teach pose: the plane the goal view sees
+  fronto-parallel at \p goalDepth (m), \f$ z_g = Z^*_g \f$. With \f$ {}^{g}\mathbf M_{k} = (\mathbf R, \mathbf t) \f$ the
+  key view in the goal camera's frame, its points satisfy \f$ \mathbf n_k^\top \mathbf P = d_k \f$ with
+  \f$ \mathbf n_k = \mathbf R^\top \mathbf e_z \f$ and \f$ d_k = Z^*_g - t_z \f$, i.e. \f$ (A, B, C) = \mathbf n_k / d_k \f$;
+  its Z* (along the optical axis) is 1/C.
   \throw siftvs::Exception (InvalidValue) when the key view's axis does not meet the plane in front of it.
 */
-double desiredDepthFromPoses(const vpHomogeneousMatrix &wMgoal, double goalDepth, const vpHomogeneousMatrix &wMview);
+PlaneDepth desiredPlaneFromPoses(const vpHomogeneousMatrix &wMgoal, double goalDepth,
+                                 const vpHomogeneousMatrix &wMview);
 
 } // namespace siftvs::perception
 
