@@ -64,37 +64,52 @@ void copyInto(const cv::Mat &gray, vpImage<unsigned char> &I)
 } // namespace
 
 
-// "rings:20,40:8"
+// "a,b,c" as numbers in (lo, hi), or the error naming what
+std::vector<double> numberList(const std::string &text, const std::string &list, double lo, double hi, const char *what)
+{
+  if (list.empty() || list.front() == ',' || list.back() == ',' || list.find(",,") != std::string::npos) {
+    badRings(text, std::string("an empty ") + what);
+  }
+  std::vector<double> values;
+  std::istringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    double value = 0.0;
+    if (!parseNumber(item, value) || !(value > lo && value < hi)) {
+      badRings(text, "'" + item + "' is not " + what + " in (" + std::to_string(lo).substr(0, 4) + ", " +
+                         std::to_string(hi).substr(0, 4) + ")");
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
+
+// "rings:20,40:8" or "rings:20,40:8:0.6,0.8"
 RingViews parseRingViews(const std::string &text)
 {
-  const std::string prefix = "rings:";
-  if (text.compare(0, prefix.size(), prefix) != 0) {
+  std::vector<std::string> parts;
+  std::istringstream in(text);
+  for (std::string part; std::getline(in, part, ':');) {
+    parts.push_back(part);
+  }
+  if (!text.empty() && text.back() == ':') {
+    parts.emplace_back();
+  }
+  if (parts.empty() || parts[0] != "rings") {
     badRings(text, "no 'rings:'");
   }
-  const std::size_t colon = text.rfind(':');
-  if (colon <= prefix.size() - 1 || colon == text.size() - 1) {
-    badRings(text, "no ':N'");
+  if (parts.size() < 3 || parts.size() > 4) {
+    badRings(text, "not three or four ':'-separated parts");
   }
   RingViews rings;
+  rings.offAxisDeg = numberList(text, parts[1], 0.0, 90.0, "an angle");
   double n = 0.0;
-  if (!parseNumber(text.substr(colon + 1), n) || n < 1.0 || n != std::floor(n) || n > 360.0) {
+  if (!parseNumber(parts[2], n) || n < 1.0 || n != std::floor(n) || n > 360.0) {
     badRings(text, "N must be a whole number in [1, 360]");
   }
   rings.azimuths = static_cast<int>(n);
-  const std::string angles = text.substr(prefix.size(), colon - prefix.size());
-  if (angles.empty() || angles.front() == ',' || angles.back() == ',' || angles.find(",,") != std::string::npos) {
-    badRings(text, "an empty angle");
-  }
-  std::istringstream list(angles);
-  for (std::string item; std::getline(list, item, ',');) {
-    double angle = 0.0;
-    if (!parseNumber(item, angle) || !(angle > 0.0 && angle < 90.0)) {
-      badRings(text, "'" + item + "' is not an angle in (0, 90)");
-    }
-    rings.offAxisDeg.push_back(angle);
-  }
-  if (rings.offAxisDeg.empty()) {
-    badRings(text, "no ring");
+  if (parts.size() == 4) {
+    rings.distancesM = numberList(text, parts[3], 0.0, 100.0, "a distance");
   }
   return rings;
 }
@@ -109,11 +124,14 @@ std::string toString(const RingViews &rings)
     out << (i == 0 ? "" : ",") << rings.offAxisDeg[i];
   }
   out << ":" << rings.azimuths;
+  for (std::size_t i = 0; i < rings.distancesM.size(); ++i) {
+    out << (i == 0 ? ":" : ",") << rings.distancesM[i];
+  }
   return out.str();
 }
 
 
-// orbits of the goal camera about the target's centre at its distance
+// orbits of the goal camera about the target's centre, at its distance or the ones given
 std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomogeneousMatrix &cdMo)
 {
   const vpTranslationVector o = cdMo.getTranslationVector();
@@ -127,22 +145,25 @@ std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomog
   if (side < 0.0) {
     n = -n;
   }
-  const double distance = o.frobeniusNorm();
+  const std::vector<double> distances =
+      rings.distancesM.empty() ? std::vector<double>{o.frobeniusNorm()} : rings.distancesM;
   u[0] = 1.0;
   u -= vpColVector::dotProd(u, n) * n;
   u /= u.frobeniusNorm();
   const vpColVector v = vpColVector::crossProd(n, u);
   std::vector<vpHomogeneousMatrix> poses{vpHomogeneousMatrix()};
-  for (const double e : rings.offAxisDeg) {
-    const double offAxis = e * kPi / 180.0;
-    for (int k = 0; k < rings.azimuths; ++k) {
-      const double azimuth = 2.0 * kPi * k / rings.azimuths;
-      vpColVector c(3);
-      for (unsigned int i = 0; i < 3; ++i) {
-        c[i] = centre[i] + distance * (std::sin(offAxis) * (std::cos(azimuth) * u[i] + std::sin(azimuth) * v[i]) +
-                                       std::cos(offAxis) * n[i]);
+  for (const double distance : distances) {
+    for (const double e : rings.offAxisDeg) {
+      const double offAxis = e * kPi / 180.0;
+      for (int k = 0; k < rings.azimuths; ++k) {
+        const double azimuth = 2.0 * kPi * k / rings.azimuths;
+        vpColVector c(3);
+        for (unsigned int i = 0; i < 3; ++i) {
+          c[i] = centre[i] + distance * (std::sin(offAxis) * (std::cos(azimuth) * u[i] + std::sin(azimuth) * v[i]) +
+                                         std::cos(offAxis) * n[i]);
+        }
+        poses.push_back(lookingAt(c, centre));
       }
-      poses.push_back(lookingAt(c, centre));
     }
   }
   return poses;
