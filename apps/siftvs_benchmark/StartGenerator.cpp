@@ -5,7 +5,6 @@
 #include <fstream>
 #include <random>
 
-#include <visp3/core/vpRotationMatrix.h>
 
 #include <siftvs/Exception.h>
 
@@ -29,34 +28,6 @@ std::mt19937_64 streamOf(std::uint64_t seed, std::size_t index, unsigned int att
 {
   return std::mt19937_64(
       detail::splitMix64(detail::splitMix64(detail::splitMix64(seed) ^ static_cast<std::uint64_t>(index)) ^ attempt));
-}
-
-
-// the camera at (cx, cy, cz) of the desired frame looking at target (its x the desired camera's x made
-// orthogonal to the axis), then rolled about that axis
-vpHomogeneousMatrix lookAtPose(double cx, double cy, double cz, const vpColVector &target, double roll, const char *who)
-{
-  vpColVector z(3), x(3, 0.0);
-  z[0] = target[0] - cx;
-  z[1] = target[1] - cy;
-  z[2] = target[2] - cz;
-  const double distance = z.frobeniusNorm();
-  if (!(distance > 1e-9)) {
-    throw Exception(Exception::Code::InvalidArgument, std::string(who) + ": the look-at point is the camera centre");
-  }
-  z /= distance;
-  x[0] = 1.0;
-  x -= vpColVector::dotProd(x, z) * z; // the desired camera's x, orthogonal to the new axis
-  x /= x.frobeniusNorm();
-  const vpColVector y = vpColVector::crossProd(z, x);
-  vpRotationMatrix R;
-  for (unsigned int i = 0; i < 3; ++i) {
-    R[i][0] = x[i];
-    R[i][1] = y[i];
-    R[i][2] = z[i];
-  }
-  const vpRotationMatrix Rroll(vpThetaUVector(0.0, 0.0, roll));
-  return vpHomogeneousMatrix(vpTranslationVector(cx, cy, cz), R * Rroll);
 }
 
 
@@ -121,7 +92,8 @@ sim::Displacement LookAtSampler::draw(std::size_t index, unsigned int attempt, c
   const vpColVector target = cdMo * lookAtPoint(index, attempt);
   engine(); // the look-at angle's draw (lookAtPoint read it from its own copy of the stream)
   const double roll = detail::radians(m_ranges.rollDeg) * symmetricUnit(engine);
-  return sim::poseToDisplacement(lookAtPose(cx, cy, cz, target, roll, "look-at sampler"));
+  const vpColVector centre({cx, cy, cz});
+  return sim::poseToDisplacement(sim::lookAtPose(centre, target, roll, "look-at sampler"));
 }
 
 
@@ -217,7 +189,7 @@ sim::Displacement HemisphereSampler::draw(std::size_t index, unsigned int attemp
   const vpColVector target = cdMo * circlePoint(engine, index, m_ranges.circles, m_ranges.circleStepM);
   const double roll = detail::radians(m_ranges.rollDeg) * symmetricUnit(engine);
   const vpColVector c = cameraCentre(offAxis, azimuth, distance, cdMo);
-  return sim::poseToDisplacement(lookAtPose(c[0], c[1], c[2], target, roll, "hemisphere sampler"));
+  return sim::poseToDisplacement(sim::lookAtPose(c, target, roll, "hemisphere sampler"));
 }
 
 

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
-#include <visp3/core/vpRotationMatrix.h>
 
 #include <siftvs/Exception.h>
 
@@ -30,25 +29,6 @@ bool parseNumber(const std::string &text, double &value)
   std::istringstream in(text);
   in >> value;
   return !in.fail() && in.eof() && std::isfinite(value);
-}
-
-
-// the camera at centre c (goal camera frame) looking at the origin-of-target point o, x from the goal's
-vpHomogeneousMatrix lookingAt(const vpColVector &c, const vpColVector &o)
-{
-  vpColVector z = o - c, x(3, 0.0);
-  z /= z.frobeniusNorm();
-  x[0] = 1.0;
-  x -= vpColVector::dotProd(x, z) * z;
-  x /= x.frobeniusNorm();
-  const vpColVector y = vpColVector::crossProd(z, x);
-  vpRotationMatrix R;
-  for (unsigned int i = 0; i < 3; ++i) {
-    R[i][0] = x[i];
-    R[i][1] = y[i];
-    R[i][2] = z[i];
-  }
-  return vpHomogeneousMatrix(vpTranslationVector(c[0], c[1], c[2]), R);
 }
 
 
@@ -162,7 +142,7 @@ std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomog
           c[i] = centre[i] + distance * (std::sin(offAxis) * (std::cos(azimuth) * u[i] + std::sin(azimuth) * v[i]) +
                                          std::cos(offAxis) * n[i]);
         }
-        poses.push_back(lookingAt(c, centre));
+        poses.push_back(sim::lookAtPose(c, centre, 0.0, "ring key views"));
       }
     }
   }

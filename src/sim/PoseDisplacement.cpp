@@ -5,10 +5,12 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpRxyzVector.h>
+#include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace siftvs::sim
@@ -69,6 +71,33 @@ Displacement parseDisplacement(const std::string &text)
 vpHomogeneousMatrix displacementFromString(const std::string &text)
 {
   return displacementToPose(parseDisplacement(text));
+}
+
+
+// the axis through the target, x from the reference camera's, then the roll
+vpHomogeneousMatrix lookAtPose(const vpColVector &centre, const vpColVector &target, double roll, const char *who)
+{
+  vpColVector z(3), x(3, 0.0);
+  z[0] = target[0] - centre[0];
+  z[1] = target[1] - centre[1];
+  z[2] = target[2] - centre[2];
+  const double distance = z.frobeniusNorm();
+  if (!(distance > 1e-9)) {
+    throw Exception(Exception::Code::InvalidArgument, std::string(who) + ": the look-at point is the camera centre");
+  }
+  z /= distance;
+  x[0] = 1.0;
+  x -= vpColVector::dotProd(x, z) * z; // the reference camera's x, orthogonal to the new axis
+  x /= x.frobeniusNorm();
+  const vpColVector y = vpColVector::crossProd(z, x);
+  vpRotationMatrix R;
+  for (unsigned int i = 0; i < 3; ++i) {
+    R[i][0] = x[i];
+    R[i][1] = y[i];
+    R[i][2] = z[i];
+  }
+  const vpRotationMatrix Rroll(vpThetaUVector(0.0, 0.0, roll));
+  return vpHomogeneousMatrix(vpTranslationVector(centre[0], centre[1], centre[2]), R * Rroll);
 }
 
 } // namespace siftvs::sim

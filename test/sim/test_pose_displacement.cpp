@@ -91,4 +91,30 @@ TEST(PoseDisplacement, RejectsMalformedText)
   }
 }
 
+TEST(PoseDisplacement, LookAtPoseAimsRollsAndRefusesItsOwnCentre)
+{
+  const vpColVector centre({0.3, -0.2, 0.1}), target({-0.05, 0.08, 0.6});
+  for (const double roll : {0.0, 0.7, -2.5}) {
+    const vpHomogeneousMatrix M = siftvs::sim::lookAtPose(centre, target, roll);
+    // the target on the optical axis, in front
+    const vpColVector t = M.inverse() * vpColVector({target[0], target[1], target[2], 1.0});
+    EXPECT_NEAR(t[0], 0.0, 1e-12) << roll;
+    EXPECT_NEAR(t[1], 0.0, 1e-12) << roll;
+    EXPECT_GT(t[2], 0.0) << roll;
+    // the roll: the x axis against the reference x made orthogonal to the axis
+    const vpHomogeneousMatrix M0 = siftvs::sim::lookAtPose(centre, target, 0.0);
+    EXPECT_GT(M0[0][0], 0.0); // x on the reference x's side
+    vpColVector x0(3), x(3), z(3);
+    for (unsigned int k = 0; k < 3; ++k) {
+      x0[k] = M0[k][0];
+      x[k] = M[k][0];
+      z[k] = M[k][2];
+    }
+    const double angle =
+        std::atan2(vpColVector::dotProd(vpColVector::crossProd(x0, x), z), vpColVector::dotProd(x0, x));
+    EXPECT_NEAR(angle, roll, 1e-12) << roll;
+  }
+  EXPECT_THROW(siftvs::sim::lookAtPose(centre, centre, 0.0), siftvs::Exception);
+}
+
 } // namespace

@@ -18,6 +18,7 @@
 #ifndef SIFTVS_SIM_POSEDISPLACEMENT_H
 #define SIFTVS_SIM_POSEDISPLACEMENT_H
 
+#include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include <string>
@@ -47,6 +48,16 @@ Displacement poseToDisplacement(const vpHomogeneousMatrix &cref_M_c);
   \throws siftvs::Exception InvalidArgument unless the text holds exactly six finite numbers
 */
 Displacement parseDisplacement(const std::string &text);
+
+/*!
+  \brief The camera at \p centre looking at \p target (both 3 or more entries, m, in the reference camera
+  frame): its optical axis through the target, its x axis the reference camera's x made orthogonal to that
+  axis, then turned by \p roll (rad) about the axis; as cref_M_c. What the benchmark's look-at and
+  hemisphere samplers and the ring key views use.
+  \throws siftvs::Exception InvalidArgument when the target is the centre (within 1e-9 m), naming \p who
+*/
+vpHomogeneousMatrix lookAtPose(const vpColVector &centre, const vpColVector &target, double roll,
+                               const char *who = "lookAtPose");
 
 //! displacementToPose(parseDisplacement(text)).
 vpHomogeneousMatrix displacementFromString(const std::string &text);
