@@ -45,6 +45,11 @@ nlohmann::json protocolJson(const BenchmarkConfig &c)
                      {"circle_step_m", c.hemisphere.circleStepM}}},
                    {"key_views", c.keyViews},
                    {"key_view_depth", nameOf(c.keyViewDepth)},
+                   {"hand_over",
+                    {{"near_translation_m", c.handOver.nearTranslation},
+                     {"near_rotation_rad", c.handOver.nearRotation},
+                     {"min_matches", c.handOver.minMatches},
+                     {"blend_iterations", c.handOver.blendIterations}}},
                    {"max_redraws", c.maxRedraws},
                    {"shard", std::to_string(c.shardIndex) + "/" + std::to_string(c.shardCount)}});
   return protocol;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <siftvs/control/ControllerFactory.h>
+#include <siftvs/control/RouteFollower.h>
 #include <siftvs/control/ServoLoop.h>
 #include <siftvs/experiments/KeyViews.h>
 #include <siftvs/experiments/SimulatedServo.h>
@@ -63,7 +64,8 @@ struct BenchmarkConfig
   */
   std::string keyViews;
   experiments::KeyViewDepth keyViewDepth = experiments::KeyViewDepth::Teach; //!< Z* of the taught key views
-  std::string startsFile;                                                    //!< CSV of starts instead of random ones
+  control::HandOverOptions handOver;       //!< when and how a route switches key views (with keyViews)
+  std::string startsFile;                  //!< CSV of starts instead of random ones
   unsigned int maxRedraws = 200;           //!< draws of one start the robot may refuse before giving up
   int jobs = 1;                            //!< worker threads
   int shardIndex = 1;                      //!< this run does starts k with k mod shardCount == shardIndex - 1

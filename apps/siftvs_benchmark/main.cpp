@@ -87,6 +87,9 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
                  "Z* of the taught key views: teach (from the teach poses and the goal's Z*) | scale (from the SIFT "
                  "scales along the graph)")
       ->transform(siftvs::apps::choices<siftvs::experiments::KeyViewDepth>());
+  app.add_option("--hand-over-blend", c.handOver.blendIterations,
+                 "with --key-views: iterations over which a hand-over blends the twists (0: switch at once; default 5)")
+      ->check(CLI::Range(0, 1000));
 }
 
 
