@@ -44,6 +44,14 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()
 
+# scripts/handover_table.py, standard library only
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.handover_table
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_handover_table.py)
+  set_tests_properties(scripts.handover_table PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
+endif()
+
 # scripts/test.sh refuses an argument it does not know before installing or building anything
 find_program(SIFTVS_BASH NAMES bash)
 if(SIFTVS_BASH)
