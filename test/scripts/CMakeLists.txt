@@ -22,6 +22,10 @@ if(_siftvs_plotting_ok)
     ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts;MPLBACKEND=Agg"
     LABELS scripts
     TIMEOUT 120)
+  add_test(NAME scripts.route_figure
+    COMMAND ${SIFTVS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_route_figure.py)
+  set_tests_properties(scripts.route_figure PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts;MPLBACKEND=Agg" LABELS scripts TIMEOUT 120)
 else()
   message(WARNING "scripts.plotting test skipped: /usr/bin/python3 with numpy and matplotlib "
                   "not found (apt-get install python3-matplotlib python3-numpy)")
