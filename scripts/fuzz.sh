@@ -9,7 +9,7 @@ cd "$root"
 seconds=${1:-30}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_moment_servo fuzz_features fuzz_texture fuzz_starts_file)
+((${#targets[@]})) || targets=(fuzz_moment_servo fuzz_features fuzz_texture fuzz_starts_file fuzz_memory_json)
 
 scripts/install-deps.sh
 cmake --preset fuzz >/dev/null
@@ -17,7 +17,8 @@ cmake --build --preset fuzz
 
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-declare -A max_len=([fuzz_moment_servo]=4096 [fuzz_features]=4096 [fuzz_texture]=8192 [fuzz_starts_file]=2048)
+declare -A max_len=([fuzz_moment_servo]=4096 [fuzz_features]=4096 [fuzz_texture]=8192 [fuzz_starts_file]=2048
+  [fuzz_memory_json]=4096)
 limit=(-max_total_time="$seconds")
 [[ -n ${SIFTVS_FUZZ_RUNS:-} ]] && limit=(-runs="$SIFTVS_FUZZ_RUNS")
 mkdir -p build/fuzz/artifacts

@@ -76,6 +76,29 @@ MatchOptions linkOptions(MatchOptions match)
 }
 
 
+// a whole number in [0, max] (JSON's unsigned or non-negative integer), or IoError naming the field:
+// nlohmann's get<unsigned> of a float or a negative number would be a bare cast
+std::size_t wholeNumber(const nlohmann::json &v, const char *field, const std::string &where, std::size_t max)
+{
+  const bool whole = v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0);
+  if (!whole || v.get<unsigned long long>() > max) {
+    fail(Exception::Code::IoError,
+         where + ": " + field + " must be a whole number in [0, " + std::to_string(max) + "]");
+  }
+  return static_cast<std::size_t>(v.get<unsigned long long>());
+}
+
+
+// a finite number, or IoError naming the field
+double finiteNumber(const nlohmann::json &v, const char *field, const std::string &where)
+{
+  if (!v.is_number() || !std::isfinite(v.get<double>())) {
+    fail(Exception::Code::IoError, where + ": " + field + " must be a finite number");
+  }
+  return v.get<double>();
+}
+
+
 // a 4x4 pose as 16 numbers, row-major
 nlohmann::json poseJson(const vpHomogeneousMatrix &M)
 {
@@ -98,7 +121,7 @@ vpHomogeneousMatrix poseFrom(const nlohmann::json &a, const std::string &where)
   vpHomogeneousMatrix M;
   for (unsigned int r = 0; r < 3; ++r) {
     for (unsigned int c = 0; c < 4; ++c) {
-      M[r][c] = a.at(4 * r + c).get<double>();
+      M[r][c] = finiteNumber(a.at(4 * r + c), "wMc", where);
     }
   }
   return M;
@@ -218,24 +241,27 @@ std::shared_ptr<const VisualMemory> VisualMemory::load(const std::string &direct
   std::vector<KeyView> views;
   unsigned int width = 0, height = 0;
   try {
-    if (j.at("format").get<std::string>() != kFormat || j.at("version").get<int>() != kVersion) {
+    if (j.at("format").get<std::string>() != kFormat ||
+        wholeNumber(j.at("version"), "version", where, 1000) != static_cast<std::size_t>(kVersion)) {
       fail(Exception::Code::IoError, where + ": not a " + kFormat + " version " + std::to_string(kVersion));
     }
     const nlohmann::json &c = j.at("camera");
-    memory->m_cam.initPersProjWithoutDistortion(c.at("px").get<double>(), c.at("py").get<double>(),
-                                                c.at("u0").get<double>(), c.at("v0").get<double>());
-    width = j.at("image_size").at(0).get<unsigned int>();
-    height = j.at("image_size").at(1).get<unsigned int>();
+    memory->m_cam.initPersProjWithoutDistortion(
+        finiteNumber(c.at("px"), "px", where), finiteNumber(c.at("py"), "py", where),
+        finiteNumber(c.at("u0"), "u0", where), finiteNumber(c.at("v0"), "v0", where));
+    width = static_cast<unsigned int>(wholeNumber(j.at("image_size").at(0), "image_size", where, 16384));
+    height = static_cast<unsigned int>(wholeNumber(j.at("image_size").at(1), "image_size", where, 16384));
     for (const nlohmann::json &v : j.at("views")) {
       KeyView view;
       view.image = readImage(dir / v.at("image").get<std::string>());
-      view.desiredDepth = v.at("desired_depth_m").get<double>();
+      view.desiredDepth = finiteNumber(v.at("desired_depth_m"), "desired_depth_m", where);
       if (v.contains("wMc") && !v.at("wMc").is_null()) {
         view.wMc = poseFrom(v.at("wMc"), where);
       }
       if (v.contains("plane") && !v.at("plane").is_null()) {
         const nlohmann::json &a = v.at("plane");
-        view.plane = PlaneDepth{a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()};
+        view.plane = PlaneDepth{finiteNumber(a.at(0), "plane", where), finiteNumber(a.at(1), "plane", where),
+                                finiteNumber(a.at(2), "plane", where)};
       }
       if (view.image.getWidth() != width || view.image.getHeight() != height) {
         fail(Exception::Code::InvalidArgument, where + ": " + v.at("image").get<std::string>() + " is not " +
@@ -243,13 +269,13 @@ std::shared_ptr<const VisualMemory> VisualMemory::load(const std::string &direct
       }
       views.push_back(std::move(view));
     }
-    memory->m_goal = j.at("goal").get<std::size_t>();
+    memory->m_goal = wholeNumber(j.at("goal"), "goal", where, 1000000);
     requireViews(views, memory->m_goal);
     memory->m_graph = control::ViewGraph(views.size());
     for (const nlohmann::json &l : j.at("links")) {
-      memory->m_graph.addLink(control::ViewLink{l.at("a").get<std::size_t>(), l.at("b").get<std::size_t>(),
-                                                l.at("matches").get<std::size_t>(),
-                                                l.at("inlier_ratio").get<double>()});
+      memory->m_graph.addLink(control::ViewLink{
+          wholeNumber(l.at("a"), "a", where, 1000000), wholeNumber(l.at("b"), "b", where, 1000000),
+          wholeNumber(l.at("matches"), "matches", where, 1000000000), l.at("inlier_ratio").get<double>()});
     }
   }
   catch (const nlohmann::json::exception &e) {

@@ -54,6 +54,18 @@ SEEDS = {
         "truncated.png": png(6, 6, 3)[:40],
         "grey.jpg": jpeg(),
     },
+    "fuzz_memory_json": {
+        "one_view.json": b'{"format": "siftvs-visual-memory", "version": 1, '
+                         b'"camera": {"px": 100.0, "py": 100.0, "u0": 47.5, "v0": 35.5}, "image_size": [96, 72], '
+                         b'"goal": 0, "views": [{"image": "view_000.png", "desired_depth_m": 0.6, "wMc": null, '
+                         b'"plane": [0.0, 0.0, 1.6666]}], "links": []}',
+        "two_views.json": b'{"format": "siftvs-visual-memory", "version": 1, '
+                          b'"camera": {"px": 100.0, "py": 100.0, "u0": 47.5, "v0": 35.5}, "image_size": [96, 72], '
+                          b'"goal": 1, "views": [{"image": "view_000.png", "desired_depth_m": 0.6, '
+                          b'"wMc": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]}, {"image": "view_000.png", '
+                          b'"desired_depth_m": 0.7}], "links": [{"a": 0, "b": 1, "matches": 40, "inlier_ratio": 0.5}]}',
+        "bad_numbers.json": b'{"format": "siftvs-visual-memory", "version": 1.5, "goal": -3, "image_size": [1e12, -1]}',
+    },
     "fuzz_moment_servo": {
         "zeros": bytes(64),
         "ramp": bytes(range(256)) * 4,

@@ -233,6 +233,14 @@ TEST(VisualMemory, LoadNamesWhatIsWrong)
   EXPECT_EQ(code, Exception::Code::InvalidArgument);
   EXPECT_NE(message.find("goal"), std::string::npos) << message;
 
+  for (const char *goal : {"\"goal\": -1", "\"goal\": 2.5", "\"goal\": \"2\""}) {
+    memory->save(dir.string());
+    editJson(dir, "\"goal\": 2", goal);
+    std::tie(code, message) = loadError(dir);
+    EXPECT_EQ(code, Exception::Code::IoError) << goal;
+    EXPECT_NE(message.find("goal"), std::string::npos) << message;
+  }
+
   memory->save(dir.string());
   editJson(dir, "\"a\": 0", "\"a\": 12");
   std::tie(code, message) = loadError(dir);
