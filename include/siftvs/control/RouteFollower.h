@@ -64,16 +64,15 @@ struct HandOver
   from the images and the controllers' twists, none from ground truth.
 
   The controller of key view i is made by the factory given to the constructor, once, the first time a
-  route passes i (e.g. makeController() with that view's Z*); it is kept for later runs.
+  route passes i; it is kept for later runs. With a perception::VisualMemory, perception::routeControllers()
+  is that factory: a PlaneHomographyController on the key view's plane for the intermediate views (the
+  paper's features cannot servo to a view far from fronto-parallel), the chosen method for the goal.
 
   \code
-  siftvs::control::RouteFollower follower(viewObserver, [&](std::size_t view) {
-    siftvs::control::ControllerConfig config;
-    config.method = siftvs::control::Method::parse("decoupled:full");
-    config.dof = 6;
-    config.desiredDepth = memory.view(view).desiredDepth;
-    return siftvs::control::makeController(config);
-  });
+  siftvs::control::ControllerConfig config;
+  config.method = siftvs::control::Method::parse("decoupled:full"); // the last leg, to the goal
+  config.dof = 6;
+  siftvs::control::RouteFollower follower(viewObserver, siftvs::perception::routeControllers(memory, config));
   siftvs::control::ServoLoop loop(follower.observer(), follower.controller(), robot);
   follower.reset(); // before every run
   const siftvs::control::LoopOutcome outcome = loop.run();
