@@ -1,5 +1,7 @@
 #include "BenchmarkConfig.h"
 
+#include <filesystem>
+
 #include <siftvs/experiments/RunSummary.h>
 
 #include <siftvs/Exception.h>
@@ -76,6 +78,15 @@ void validate(const BenchmarkConfig &c)
   }
   if (c.controller.dof == 4 && c.sampler == Sampler::Uniform && c.ranges.tiltDeg != 0.0 && c.startsFile.empty()) {
     reject("--tilt-deg must be 0 with --dof 4: a 4DOF servo cannot correct rotations about x and y");
+  }
+  if (c.sampler == Sampler::Hemisphere) {
+    (void)HemisphereSampler(c.hemisphere, c.seed); // its ranges, before anything is written
+  }
+  if (c.keyViews.rfind("rings:", 0) == 0) {
+    (void)experiments::parseRingViews(c.keyViews);
+  }
+  else if (!c.keyViews.empty() && !std::filesystem::is_directory(c.keyViews)) {
+    reject("--key-views: '" + c.keyViews + "' is neither rings:E1,E2,...:N nor a directory holding a saved memory");
   }
   if (!c.keyViews.empty() && c.observer == ObserverKind::Ideal) {
     reject("--key-views servoes through rendered key views: it needs the rendered observer");

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
+#include <visp3/core/vpImageConvert.h>
 
 #include <siftvs/Exception.h>
 
@@ -31,15 +32,6 @@ bool parseNumber(const std::string &text, double &value)
   return !in.fail() && in.eof() && std::isfinite(value);
 }
 
-
-// a ViSP copy of a grey image
-void copyInto(const cv::Mat &gray, vpImage<unsigned char> &I)
-{
-  I.resize(static_cast<unsigned int>(gray.rows), static_cast<unsigned int>(gray.cols), false);
-  for (int r = 0; r < gray.rows; ++r) {
-    std::copy_n(gray.ptr<unsigned char>(r), gray.cols, I[static_cast<unsigned int>(r)]);
-  }
-}
 
 } // namespace
 
@@ -163,7 +155,7 @@ std::shared_ptr<const perception::VisualMemory> teachRingViews(SimulatedServo &s
     }
     perception::KeyView view;
     const vpHomogeneousMatrix wMk = servo.scene().cameraPose(); // what the robot reports
-    copyInto(servo.observer().renderGray(false), view.image);
+    vpImageConvert::convert(servo.observer().renderGray(false), view.image);
     view.wMc = wMk;
     view.plane = perception::desiredPlaneFromPoses(wMgoal, servo.desiredDepth(), wMk);
     view.desiredDepth = 1.0 / view.plane->C;
@@ -192,7 +184,8 @@ renderedMemoryObserver(SimulatedServo &servo, std::shared_ptr<const perception::
 {
   SimulatedServo *s = &servo;
   return std::make_unique<perception::MemoryObserver>(
-      std::move(memory), [s](vpImage<unsigned char> &I) { copyInto(s->observer().renderGray(true), I); }, match);
+      std::move(memory), [s](vpImage<unsigned char> &I) { vpImageConvert::convert(s->observer().renderGray(true), I); },
+      match);
 }
 
 } // namespace siftvs::experiments

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpImageConvert.h>
 
 #include <siftvs/Exception.h>
 #include <siftvs/perception/SiftMatcher.h>
@@ -151,10 +152,8 @@ vpImage<unsigned char> readImage(const std::filesystem::path &path)
   if (gray.empty()) {
     fail(Exception::Code::IoError, "cannot read the image " + path.string());
   }
-  vpImage<unsigned char> I(static_cast<unsigned int>(gray.rows), static_cast<unsigned int>(gray.cols));
-  for (int r = 0; r < gray.rows; ++r) {
-    std::copy_n(gray.ptr<unsigned char>(r), gray.cols, I[static_cast<unsigned int>(r)]);
-  }
+  vpImage<unsigned char> I;
+  vpImageConvert::convert(gray, I);
   return I;
 }
 

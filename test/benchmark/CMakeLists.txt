@@ -30,6 +30,23 @@ add_test(NAME benchmark_cli.bad_shard
 add_test(NAME benchmark_cli.merge_missing
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_bench};merge;${CMAKE_CURRENT_BINARY_DIR};--out;${CMAKE_CURRENT_BINARY_DIR}/cli_merge"
           -DEXPECTED_CODE=1 "-DREGEX=protocol.json" -P ${_expect})
+# the hemisphere's and the memory's flags, refused before anything is written (no --out made)
+function(siftvs_benchmark_refused name regex)
+  string(JOIN ";" _args ${ARGN})
+  add_test(NAME benchmark_cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_bench};--scene;poster;--dof;6;${_args};--out;${CMAKE_CURRENT_BINARY_DIR}/cli_${name}"
+            -DEXPECTED_CODE=2 "-DREGEX=${regex}" -DCLEAN=${CMAKE_CURRENT_BINARY_DIR}/cli_${name}
+            -DABSENT=${CMAKE_CURRENT_BINARY_DIR}/cli_${name} -P ${_expect})
+  set_tests_properties(benchmark_cli.${name} PROPERTIES ENVIRONMENT "${_benchmark_env}")
+endfunction()
+siftvs_benchmark_refused(bad_off_axis "off-axis-deg must be A:B" --sampler hemisphere --off-axis-deg 50-80)
+siftvs_benchmark_refused(off_axis_90 "A <= B < 90" --sampler hemisphere --off-axis-deg 50:95)
+siftvs_benchmark_refused(bad_distance "0 < D1 <= D2" --sampler hemisphere --distance-m 0:0.8)
+siftvs_benchmark_refused(bad_rings "neither rings" --key-views ring:20:8)
+siftvs_benchmark_refused(bad_ring_angle "not an angle" --key-views rings:20,95:8)
+siftvs_benchmark_refused(missing_memory "neither rings" --key-views ${CMAKE_CURRENT_BINARY_DIR}/no_such_memory)
+siftvs_benchmark_refused(memory_with_ideal "needs the rendered observer" --key-views rings:30:4 --observer ideal)
+siftvs_benchmark_refused(bad_blend "hand-over-blend" --key-views rings:30:4 --hand-over-blend -1)
 set_tests_properties(benchmark_cli.tiny benchmark_cli.bad_tilt_in_4dof benchmark_cli.katana_six_dof
   benchmark_cli.look_at_in_4dof benchmark_cli.bad_method benchmark_cli.bad_shard
   benchmark_cli.merge_missing PROPERTIES ENVIRONMENT "${_benchmark_env}")

@@ -287,8 +287,28 @@ TEST(RouteFollower, RunsInTheServoLoopToTheGoal)
   EXPECT_EQ(outcome.reason, StopReason::Settled) << outcome.message;
   EXPECT_EQ(f.currentView(), 0u);
   EXPECT_EQ(f.handOvers().size(), 2u);
-  // the timings of both controllers add up during a blend
-  EXPECT_GT(f.controller().lastTimings().features, 0.0);
+}
+
+
+TEST(RouteFollower, BothViewsTimesAddUpDuringABlend)
+{
+  Fixture fx;
+  RouteFollower f(fx.views, fx.factory());
+  Correspondences c;
+  std::vector<double> features, match;
+  for (int k = 0; k < 8; ++k) {
+    f.observer().observe(c);
+    match.push_back(f.observer().lastStats().times.match);
+    f.controller().computeControlLaw(c);
+    features.push_back(f.controller().lastTimings().features);
+  }
+  EXPECT_DOUBLE_EQ(features[0], 0.5); // one controller (each scripted one reports 0.5 ms)
+  EXPECT_DOUBLE_EQ(features[1], 1.0); // the blend from iteration 1 to 5: both
+  EXPECT_DOUBLE_EQ(features[5], 1.0);
+  EXPECT_DOUBLE_EQ(features[6], 0.5); // view 1 alone, before the next hand-over
+  // each scripted observation takes 1 ms to match (the first also localizes, timed for real)
+  EXPECT_DOUBLE_EQ(match[2], 2.0); // two views matched during the blend
+  EXPECT_DOUBLE_EQ(match[6], 1.0); // one after it
 }
 
 
