@@ -11,6 +11,7 @@
 
 #include "ImageInput.h"
 #include "SiftExtractor.h"
+#include "SiftMatcherInternals.h"
 #include "ViewLocalizer.h"
 
 namespace siftvs::perception
@@ -76,12 +77,27 @@ public:
     return *m_matchers[view];
   }
 
-  //! The stats of the last match, with the capture's time on the first observation after it.
+  //! The captured image's SIFT features, extracted on the first use after capture() only.
+  ExtractedFeatures features()
+  {
+    if (!m_extracted) {
+      const auto t0 = Clock::now();
+      m_extractor.extract(grayView(m_image), m_keypoints, m_descriptors);
+      m_extractMs = msSince(t0);
+      m_extracted = true;
+    }
+    return ExtractedFeatures{m_keypoints, m_descriptors};
+  }
+
+  //! The stats of the last match, with the capture's and the extraction's times on the first observation after
+  //! capture().
   void recordStats(const SiftMatcher &matcher)
   {
     m_stats = observationStats(matcher.lastStats());
     m_stats.times.render = m_captureMs;
+    m_stats.times.extract += m_extractMs;
     m_captureMs = 0.0;
+    m_extractMs = 0.0;
   }
 
   std::shared_ptr<const VisualMemory> m_memory;
@@ -95,8 +111,10 @@ public:
   double m_captureMs = 0.0;
   bool m_captured = false;
   control::ObservationStats m_stats;
-  std::vector<cv::KeyPoint> m_keypoints; // localization scratch
+  std::vector<cv::KeyPoint> m_keypoints; // the captured image's features, once extracted
   cv::Mat m_descriptors;
+  bool m_extracted = false;
+  double m_extractMs = 0.0;
   std::vector<std::size_t> m_votes;
   Correspondences m_scratch;
 };
@@ -134,6 +152,7 @@ void MemoryObserver::capture()
   const auto t0 = Clock::now();
   m_impl->m_grab(m_impl->m_image);
   m_impl->m_captureMs = msSince(t0);
+  m_impl->m_extracted = false;
   const vpImage<unsigned char> &first = m_impl->m_memory->view(0).image;
   if (m_impl->m_image.getWidth() != first.getWidth() || m_impl->m_image.getHeight() != first.getHeight()) {
     m_impl->m_captured = false;
@@ -153,9 +172,9 @@ std::vector<control::ViewCandidate> MemoryObserver::localize()
   if (!m.m_captured) {
     throw Exception(Exception::Code::NotInitialized, "MemoryObserver: localize() before capture()");
   }
-  const auto t0 = Clock::now();
-  m.m_extractor.extract(grayView(m.m_image), m.m_keypoints, m.m_descriptors);
-  const double extractMs = msSince(t0);
+  const ExtractedFeatures features = m.features();
+  const double extractMs = m.m_extractMs;
+  m.m_extractMs = 0.0;
   const auto t1 = Clock::now();
   m.m_localizer.vote(m.m_descriptors, m.m_localize, m.m_votes);
   std::vector<std::size_t> verify = ViewLocalizer::best(m.m_votes, m.m_localize.candidates);
@@ -167,7 +186,7 @@ std::vector<control::ViewCandidate> MemoryObserver::localize()
     SiftMatcher &matcher = m.matcherOf(view);
     matcher.resetTracking();
     try {
-      matcher.match(m.m_image, m.m_scratch);
+      SiftMatcherInternals::matchExtracted(matcher, m.m_image, features, m.m_scratch);
     }
     catch (const Exception &e) {
       if (e.code() == Exception::Code::TooFewCorrespondences) {
@@ -202,7 +221,7 @@ void MemoryObserver::observe(std::size_t view, Correspondences &out)
   }
   SiftMatcher &matcher = m.matcherOf(view);
   try {
-    matcher.match(m.m_image, out);
+    SiftMatcherInternals::matchExtracted(matcher, m.m_image, m.features(), out);
   }
   catch (...) {
     m.recordStats(matcher);

@@ -97,10 +97,14 @@ struct SiftMatcher::Impl
   //! See SiftMatcher::lastPixelMatches().
   std::vector<PixelMatch> lastPixelMatches() const;
 
-  //! Shared body of the match() overloads; \p conversionMs is the time already spent converting the input.
-  void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out);
-  //! Extraction, then tracked or full matching; a TooFewCorrespondences throw also resets the tracking state.
-  void extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart);
+  //! Shared body of the match() overloads; \p conversionMs is the time already spent converting the input;
+  //! \p given, when not null, holds the current image's keypoints and descriptors, not extracted again.
+  void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out,
+                 const ExtractedFeatures *given = nullptr);
+  //! Extraction (or \p given's copy), then tracked or full matching; a TooFewCorrespondences throw also
+  //! resets the tracking state.
+  void extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart,
+                       const ExtractedFeatures *given);
   //! The correspondences of m_matches into m_corrBuffer, at the refined positions when \p refined.
   void fillCorrespondences(bool refined);
   //! Guided matching + verification + the acceptance checks; true when the frame counts as tracked.
@@ -318,7 +322,8 @@ void SiftMatcher::match(const cv::Mat &image, Correspondences &out)
 }
 
 // extract → tracked or full matching → normalized correspondences, with per-stage counts and times
-void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out)
+void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out,
+                                  const ExtractedFeatures *given)
 {
   const auto tStart = Clock::now();
   if (!m_reference) {
@@ -336,7 +341,7 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
   m_stats = MatchStats();
   m_stats.referenceKeypoints = ref.size();
 
-  extractAndMatch(gray, conversionMs, tStart);
+  extractAndMatch(gray, conversionMs, tStart, given);
   commitTracking(gray.size());
   const bool refined = m_matchOptions.refine.enabled && refineMatches(gray);
 
@@ -348,10 +353,17 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
 }
 
 // apart so matchGray() reads as its steps: the stages after which a TooFewCorrespondences throw resets tracking
-void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart)
+void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart,
+                                        const ExtractedFeatures *given)
 {
   try {
-    m_extractor.extract(gray, m_curKeypoints, m_curDescriptors);
+    if (given) {
+      m_curKeypoints.assign(given->keypoints.begin(), given->keypoints.end()); // reuses the buffers
+      given->descriptors.copyTo(m_curDescriptors);
+    }
+    else {
+      m_extractor.extract(gray, m_curKeypoints, m_curDescriptors);
+    }
     m_stats.extractMs = conversionMs + msBetween(tStart, Clock::now());
     m_stats.keypoints = m_curKeypoints.size();
     requireAtLeast(m_stats.keypoints, static_cast<std::size_t>(m_matchOptions.minMatches),
@@ -576,6 +588,18 @@ std::vector<PixelMatch> SiftMatcher::Impl::lastPixelMatches() const
     out.push_back(PixelMatch{vpImagePoint(c.y, c.x), vpImagePoint(r.y, r.x)});
   }
   return out;
+}
+
+// the match of an image whose features the caller extracted (a memory matches one image against many views)
+void SiftMatcherInternals::matchExtracted(SiftMatcher &matcher, const vpImage<unsigned char> &I,
+                                          const ExtractedFeatures &features, Correspondences &out)
+{
+  if (features.descriptors.rows != static_cast<int>(features.keypoints.size()) ||
+      (!features.keypoints.empty() && (features.descriptors.cols != 128 || features.descriptors.type() != CV_32F))) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "SiftMatcher::match: the given features are not one 128-float descriptor per keypoint");
+  }
+  matcher.m_impl->matchGray(grayView(I), 0.0, out, &features);
 }
 
 // the refined patches stay with the stage state: only the tests read them

@@ -18,6 +18,7 @@
 
 #include "ImageInput.h"
 #include "Reference.h"
+#include "SiftMatcherInternals.h"
 
 namespace siftvs::perception
 {
@@ -207,7 +208,9 @@ std::shared_ptr<const VisualMemory> VisualMemory::build(std::vector<KeyView> vie
   for (std::size_t i = 0; i < views.size(); ++i) {
     for (std::size_t j = i + 1; j < views.size(); ++j) {
       try {
-        matchers[i].match(views[j].image, scratch);
+        const Reference &other = *memory->m_references[j]; // view j's features, extracted once
+        SiftMatcherInternals::matchExtracted(matchers[i], views[j].image,
+                                             ExtractedFeatures{other.keypoints(), other.descriptors()}, scratch);
       }
       catch (const Exception &e) {
         if (e.code() == Exception::Code::TooFewCorrespondences) {
