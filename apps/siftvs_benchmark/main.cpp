@@ -81,8 +81,9 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
       ->check(CLI::ExistingFile);
   app.add_option("--max-redraws", c.maxRedraws, "draws of one start the robot may refuse before giving up");
   app.add_option("--key-views", c.keyViews,
-                 "servo through a visual memory: rings:E1,E2,...:N teaches key views on rings (off-axis angles in "
-                 "deg, N per ring, plus the goal), DIR loads a saved one (OUT/memory of an earlier run)");
+                 "servo through a visual memory: rings:E1,E2,...:N[:D1,D2,...] teaches key views on rings (off-axis "
+                 "angles in deg, N per ring or N1,N2,... one count per ring, at the goal's distance or each distance "
+                 "D in m, plus the goal), DIR loads a saved one (OUT/memory of an earlier run)");
   app.add_option("--key-view-depth", c.keyViewDepth,
                  "Z* of the taught key views: teach (from the teach poses and the goal's Z*) | scale (from the SIFT "
                  "scales along the graph)")

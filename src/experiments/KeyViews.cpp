@@ -20,7 +20,8 @@ constexpr double kPi = 3.14159265358979323846;
 [[noreturn]] void badRings(const std::string &text, const std::string &why)
 {
   throw Exception(Exception::Code::InvalidArgument,
-                  "key views '" + text + "': " + why + " (expected rings:E1,E2,...:N, angles in (0, 90) deg, N >= 1)");
+                  "key views '" + text + "': " + why +
+                      " (expected rings:E1,E2,...:N or rings:E1,E2,...:N1,N2,..., angles in (0, 90) deg, N >= 1)");
 }
 
 
@@ -31,9 +32,6 @@ bool parseNumber(const std::string &text, double &value)
   in >> value;
   return !in.fail() && in.eof() && std::isfinite(value);
 }
-
-
-} // namespace
 
 
 // "a,b,c" as numbers in (lo, hi), or the error naming what
@@ -47,13 +45,16 @@ std::vector<double> numberList(const std::string &text, const std::string &list,
   for (std::string item; std::getline(in, item, ',');) {
     double value = 0.0;
     if (!parseNumber(item, value) || !(value > lo && value < hi)) {
-      badRings(text, "'" + item + "' is not " + what + " in (" + std::to_string(lo).substr(0, 4) + ", " +
-                         std::to_string(hi).substr(0, 4) + ")");
+      std::ostringstream range;
+      range << "'" << item << "' is not " << what << " in (" << lo << ", " << hi << ")";
+      badRings(text, range.str());
     }
     values.push_back(value);
   }
   return values;
 }
+
+} // namespace
 
 
 // "rings:20,40:8" or "rings:20,40:8:0.6,0.8"
@@ -75,11 +76,16 @@ RingViews parseRingViews(const std::string &text)
   }
   RingViews rings;
   rings.offAxisDeg = numberList(text, parts[1], 0.0, 90.0, "an angle");
-  double n = 0.0;
-  if (!parseNumber(parts[2], n) || n < 1.0 || n != std::floor(n) || n > 360.0) {
-    badRings(text, "N must be a whole number in [1, 360]");
+  rings.azimuths.clear();
+  for (const double n : numberList(text, parts[2], 0.0, 361.0, "a count")) {
+    if (n != std::floor(n)) {
+      badRings(text, "N must be a whole number in [1, 360]");
+    }
+    rings.azimuths.push_back(static_cast<int>(n));
   }
-  rings.azimuths = static_cast<int>(n);
+  if (rings.azimuths.size() != 1 && rings.azimuths.size() != rings.offAxisDeg.size()) {
+    badRings(text, "one N for every ring, or one per ring");
+  }
   if (parts.size() == 4) {
     rings.distancesM = numberList(text, parts[3], 0.0, 100.0, "a distance");
   }
@@ -95,7 +101,9 @@ std::string toString(const RingViews &rings)
   for (std::size_t i = 0; i < rings.offAxisDeg.size(); ++i) {
     out << (i == 0 ? "" : ",") << rings.offAxisDeg[i];
   }
-  out << ":" << rings.azimuths;
+  for (std::size_t i = 0; i < rings.azimuths.size(); ++i) {
+    out << (i == 0 ? ":" : ",") << rings.azimuths[i];
+  }
   for (std::size_t i = 0; i < rings.distancesM.size(); ++i) {
     out << (i == 0 ? ":" : ",") << rings.distancesM[i];
   }
@@ -125,10 +133,11 @@ std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomog
   const vpColVector v = vpColVector::crossProd(n, u);
   std::vector<vpHomogeneousMatrix> poses{vpHomogeneousMatrix()};
   for (const double distance : distances) {
-    for (const double e : rings.offAxisDeg) {
-      const double offAxis = e * kPi / 180.0;
-      for (int k = 0; k < rings.azimuths; ++k) {
-        const double azimuth = 2.0 * kPi * k / rings.azimuths;
+    for (std::size_t ring = 0; ring < rings.offAxisDeg.size(); ++ring) {
+      const double offAxis = rings.offAxisDeg[ring] * kPi / 180.0;
+      const int count = rings.azimuths.size() == 1 ? rings.azimuths[0] : rings.azimuths[ring];
+      for (int k = 0; k < count; ++k) {
+        const double azimuth = 2.0 * kPi * k / count;
         vpColVector c(3);
         for (unsigned int i = 0; i < 3; ++i) {
           c[i] = centre[i] + distance * (std::sin(offAxis) * (std::cos(azimuth) * u[i] + std::sin(azimuth) * v[i]) +

@@ -35,7 +35,7 @@ TEST(RingViews, ParsesAndPrintsBack)
 {
   const RingViews r = parseRingViews("rings:25,50,70:8");
   EXPECT_EQ(r.offAxisDeg, (std::vector<double>{25, 50, 70}));
-  EXPECT_EQ(r.azimuths, 8);
+  EXPECT_EQ(r.azimuths, std::vector<int>{8});
   EXPECT_EQ(toString(r), "rings:25,50,70:8");
   EXPECT_EQ(parseRingViews("rings:12.5:1").offAxisDeg, std::vector<double>{12.5});
   EXPECT_TRUE(r.distancesM.empty());
@@ -43,9 +43,30 @@ TEST(RingViews, ParsesAndPrintsBack)
   EXPECT_EQ(far.distancesM, (std::vector<double>{0.6, 0.8}));
   EXPECT_EQ(toString(far), "rings:25,70:6:0.6,0.8");
   EXPECT_EQ(ringPoses(far, vpHomogeneousMatrix(0, 0, 0.6, 0, 0, 0)).size(), 1u + 2u * 2u * 6u);
-  for (const char *bad : {"", "rings:", "rings:20", "rings:20:", "rings::8", "ring:20:8", "rings:20,x:8", "rings:90:8",
-                          "rings:0:8", "rings:20:0", "rings:20:2.5", "rings:20,:8", "rings:20:8:0",
-                          "rings:20:8:", "rings:20:8:0.6,", "rings:20:8:0.6:1"}) {
+  const RingViews dense = parseRingViews("rings:25,50,70:8,12,16:0.6,0.8");
+  EXPECT_EQ(dense.azimuths, (std::vector<int>{8, 12, 16}));
+  EXPECT_EQ(toString(dense), "rings:25,50,70:8,12,16:0.6,0.8");
+  EXPECT_EQ(ringPoses(dense, vpHomogeneousMatrix(0, 0, 0.6, 0, 0, 0)).size(), 1u + 2u * (8u + 12u + 16u));
+  for (const char *bad : {"",
+                          "rings:",
+                          "rings:20",
+                          "rings:20:",
+                          "rings::8",
+                          "ring:20:8",
+                          "rings:20,x:8",
+                          "rings:90:8",
+                          "rings:0:8",
+                          "rings:20:0",
+                          "rings:20:2.5",
+                          "rings:20,:8",
+                          "rings:20:8:0",
+                          "rings:20:8:",
+                          "rings:20:8:0.6,",
+                          "rings:20:8:0.6:1",
+                          "rings:20,40:8,8,8",
+                          "rings:20,40:8,",
+                          "rings:20,40:8,2.5",
+                          "rings:20:361"}) {
     EXPECT_THROW(parseRingViews(bad), Exception) << bad;
   }
 }

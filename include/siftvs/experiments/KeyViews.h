@@ -44,7 +44,7 @@ namespace siftvs::experiments
 
 /*!
   \brief Key views on rings about the target's centre: for each off-axis angle (deg, from the target's normal
-  through its centre, on the goal camera's side) #azimuths views evenly spread about the normal, the first
+  through its centre, on the goal camera's side) its #azimuths views evenly spread about the normal, the first
   towards the goal camera's x; each looks at the centre from the goal camera's distance to it (or, with
   #distancesM, from each of those distances: every ring at each), its x axis the goal camera's x made
   orthogonal to its axis (no roll). The goal view comes first.
@@ -52,18 +52,18 @@ namespace siftvs::experiments
 struct RingViews
 {
   std::vector<double> offAxisDeg; //!< one ring per angle, each in (0, 90)
-  int azimuths = 8;               //!< views per ring, >= 1
+  std::vector<int> azimuths{8};   //!< views per ring, each >= 1: one count for every ring, or one per ring
   std::vector<double> distancesM; //!< from the target's centre, m, each > 0; empty: the goal camera's distance
 };
 
 /*!
-  \brief "rings:E1,E2,...:N" (angles in deg, N views per ring) or "rings:E1,E2,...:N:D1,D2,..." (and the
-  distances from the target's centre, m) as RingViews.
+  \brief "rings:E1,E2,...:N" (angles in deg, N views per ring), "rings:E1,E2,...:N1,N2,..." (as many views on
+  each ring) or either with ":D1,D2,..." after it (the distances from the target's centre, m) as RingViews.
   \throw siftvs::Exception (InvalidArgument) naming the expected form, for anything else.
 */
 RingViews parseRingViews(const std::string &text);
 
-//! The text parseRingViews() reads ("rings:20,40,60:8", "rings:25,50,70:8:0.6,0.8").
+//! The text parseRingViews() reads ("rings:20,40,60:8", "rings:25,50,70:8,12,16:0.6,0.8").
 std::string toString(const RingViews &rings);
 
 /*!
