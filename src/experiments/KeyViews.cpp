@@ -8,6 +8,7 @@
 #include <visp3/core/vpImageConvert.h>
 
 #include <siftvs/Exception.h>
+#include <siftvs/perception/SiftMatcher.h>
 
 namespace siftvs::experiments
 {
@@ -52,6 +53,23 @@ std::vector<double> numberList(const std::string &text, const std::string &list,
     values.push_back(value);
   }
   return values;
+}
+
+
+// whether a view has keypoints enough to be a reference
+bool textured(const vpImage<unsigned char> &I, const vpCameraParameters &cam, const SimulatedServoSpec &spec)
+{
+  perception::SiftMatcher matcher(cam, spec.sift, spec.match);
+  try {
+    matcher.setReference(I);
+  }
+  catch (const Exception &e) {
+    if (e.code() == Exception::Code::TooFewCorrespondences) {
+      return false;
+    }
+    throw;
+  }
+  return true;
 }
 
 } // namespace
@@ -165,6 +183,9 @@ std::shared_ptr<const perception::VisualMemory> teachRingViews(SimulatedServo &s
     perception::KeyView view;
     const vpHomogeneousMatrix wMk = servo.scene().cameraPose(); // what the robot reports
     vpImageConvert::convert(servo.observer().renderGray(false), view.image);
+    if (!views.empty() && !textured(view.image, servo.controllerIntrinsics(), spec)) {
+      continue; // a view that sees too little of the scene (beside an object, past the card) teaches nothing
+    }
     view.wMc = wMk;
     view.plane = perception::desiredPlaneFromPoses(wMgoal, servo.desiredDepth(), wMk);
     view.desiredDepth = 1.0 / view.plane->C;

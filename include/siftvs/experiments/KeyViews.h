@@ -73,8 +73,9 @@ std::string toString(const RingViews &rings);
 std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomogeneousMatrix &cdMo);
 
 /*!
-  \brief Teaches a memory in \p servo's scene: moves the robot to each ring pose it can reach (the others
-  are left out), renders the clean view as the reference image is rendered, sets its Z* by \p depth, and
+  \brief Teaches a memory in \p servo's scene: moves the robot to each ring pose it can reach, renders the
+  clean view as the reference image is rendered (a view with fewer keypoints than a reference needs is left
+  out, as are the poses the robot cannot reach), sets its Z* by \p depth, and
   builds the memory with \p servo's intrinsics and SIFT / matching settings; the goal view is the
   reference pose's. The robot is left at the reference pose.
   \throw siftvs::Exception as perception::VisualMemory::build().
