@@ -58,7 +58,7 @@ struct BenchmarkConfig
   LookAtRanges lookAt;                                           //!< where the look-at sampler draws
   HemisphereRanges hemisphere;                                   //!< where the hemisphere sampler draws
   /*!
-    With a visual memory: "rings:E1,E2,...:N" teaches one in the scene (experiments::RingViews), a directory
+    With a visual memory: "rings:E1,E2,...:N[:D1,...]" teaches one in the scene (experiments::RingViews), a directory
     loads one (perception::VisualMemory::load); every method then servoes through it
     (control::RouteFollower). Empty: the single reference.
   */

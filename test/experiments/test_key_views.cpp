@@ -129,6 +129,20 @@ TEST(TeachRingViews, DepthsFromTheTeachPosesAndFromTheScales)
 }
 
 
+// on the objects scene one view of the 50 deg ring at 0.33 m sees too little of the card for a reference
+TEST(TeachRingViews, LeavesOutAViewWithTooFewKeypoints)
+{
+  SimulatedServoSpec objects;
+  objects.scene = sim::SceneSpec{"objects", "", "free_camera", sim::RenderOptions{640, 480, false, 2000}};
+  objects.match.geometry = perception::Geometry::Fundamental;
+  SimulatedServo servo(objects);
+  const RingViews rings = parseRingViews("rings:50:8:0.33");
+  const auto taught = teachRingViews(servo, objects, rings, KeyViewDepth::Teach); // build() would throw on it
+  EXPECT_EQ(taught->size(), ringPoses(rings, servo.referencePose().inverse() * servo.scene().target().wMo).size() - 1);
+  EXPECT_EQ(taught->goal(), 0u);
+}
+
+
 // 75 deg off the normal, 0.78 m from the centre, the axis through a point 16 cm from it, rolled 60 deg
 sim::Displacement farStart() { return sim::Displacement{577.155, -484.290, 398.121, -70.3150, -36.1974, 60.0}; }
 
