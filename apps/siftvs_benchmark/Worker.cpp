@@ -58,7 +58,9 @@ Worker::Worker(const BenchmarkConfig &config, std::shared_ptr<const perception::
   m_views = experiments::renderedMemoryObserver(m_servo, m_memory, config.servo.match);
   for (const control::Method &method : config.methods) {
     m_routes.push_back(std::make_unique<control::RouteFollower>(
-        *m_views, perception::routeControllers(m_memory, control::configFor(method, config.controller)),
+        *m_views,
+        perception::routeControllers(m_memory, control::configFor(method, config.controller),
+                                     config.servo.match.geometry), // a scene with relief: its legs on E
         control::RouteCost(), config.handOver));
   }
 }

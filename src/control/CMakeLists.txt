@@ -3,11 +3,13 @@
 # Eigen only: no MuJoCo, no OpenCV (ViSP's vision module for the homography of a route's legs).
 siftvs_add_library(control SOURCES
   ControllerFactory.cpp
+  EssentialMatrixController.cpp
   ImageMomentsController.cpp
   LoopOutcome.cpp
   MomentController.cpp
   PlaneHomographyController.cpp
   PointIbvsController.cpp
+  PoseTwist.cpp
   Robot.cpp
   RouteFollower.cpp
   RunScore.cpp

@@ -1,13 +1,13 @@
 #include <siftvs/control/PlaneHomographyController.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include <visp3/core/vpThetaUVector.h>
 #include <visp3/vision/vpHomography.h>
 
 #include <siftvs/Exception.h>
+
+#include "PoseTwist.h"
 
 namespace siftvs::control
 {
@@ -83,32 +83,10 @@ const vpColVector &PlaneHomographyController::computeControlLaw(const Correspond
     throw Exception(Exception::Code::DegeneratePointSet,
                     std::string("PlaneHomographyController: no homography: ") + e.getStringMessage());
   }
-  const vpRotationMatrix dRc = cRd.t();
-  const vpThetaUVector thetaU(dRc);
   m_timings.features = msSince(t0);
   const auto t1 = Clock::now();
-  double linear = 0.0, angular = 0.0;
-  for (unsigned int i = 0; i < 3; ++i) {
-    const double t = ctd[i] * m_distance; // c_t_c*, m
-    m_twist[i] = m_gain * t;
-    m_twist[i + 3] = -m_gain * thetaU[i];
-    linear += m_twist[i] * m_twist[i];
-    angular += m_twist[i + 3] * m_twist[i + 3];
-  }
-  // c*_t_c = -c*_R_c c_t_c*
-  for (unsigned int i = 0; i < 3; ++i) {
-    m_error[i] = -(dRc[i][0] * ctd[0] + dRc[i][1] * ctd[1] + dRc[i][2] * ctd[2]) * m_distance;
-    m_error[i + 3] = thetaU[i];
-  }
-  linear = std::sqrt(linear);
-  angular = std::sqrt(angular);
-  if (!(std::isfinite(linear) && std::isfinite(angular))) {
+  if (!poseTwist(cRd, ctd, m_distance, m_gain, m_maxLinear, m_maxAngular, m_twist, m_error)) {
     throw Exception(Exception::Code::DegeneratePointSet, "PlaneHomographyController: the decomposition is not finite");
-  }
-  const double scale = std::min(
-      {1.0, linear > m_maxLinear ? m_maxLinear / linear : 1.0, angular > m_maxAngular ? m_maxAngular / angular : 1.0});
-  for (unsigned int i = 0; i < 6; ++i) {
-    m_twist[i] *= scale;
   }
   m_timings.control = msSince(t1);
   return m_twist;

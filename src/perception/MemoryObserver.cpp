@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <siftvs/Exception.h>
+#include <siftvs/control/EssentialMatrixController.h>
 #include <siftvs/control/PlaneHomographyController.h>
 #include <siftvs/perception/SiftMatcher.h>
 
@@ -244,14 +245,18 @@ void MemoryObserver::reset()
 
 // the method for the goal, the plane's homography for the intermediate views that have one
 control::RouteFollower::ControllerFactory routeControllers(std::shared_ptr<const VisualMemory> memory,
-                                                           const control::ControllerConfig &config)
+                                                           const control::ControllerConfig &config, Geometry legs)
 {
   if (!memory) {
     throw Exception(Exception::Code::InvalidArgument, "routeControllers: no memory");
   }
-  return [memory, config](std::size_t view) -> std::unique_ptr<control::TwistController> {
+  return [memory, config, legs](std::size_t view) -> std::unique_ptr<control::TwistController> {
     const KeyView &k = memory->view(view);
     if (view != memory->goal() && k.plane) {
+      if (legs == Geometry::Fundamental) {
+        return std::make_unique<control::EssentialMatrixController>(*k.plane, config.gain, config.maxLinear,
+                                                                    config.maxAngular);
+      }
       return std::make_unique<control::PlaneHomographyController>(*k.plane, config.gain, config.maxLinear,
                                                                   config.maxAngular);
     }

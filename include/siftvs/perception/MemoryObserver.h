@@ -91,13 +91,16 @@ private:
 /*!
   \brief The controllers of a route through \p memory, as control::RouteFollower makes them: the goal view
   gets \p config's method with the goal's Z* (the precision of the last leg is the method's); an intermediate
-  view with a plane (KeyView::plane, from the teach) gets a control::PlaneHomographyController on it, with
-  \p config's gain and speed limits (servoing to a view far from fronto-parallel, which the paper's features
-  cannot); one without a plane gets \p config's method with its own Z*.
+  view with a plane (KeyView::plane, from the teach) gets a pose-based controller with \p config's gain and
+  speed limits (servoing to a view far from fronto-parallel, which the paper's features cannot): for a planar
+  target (\p legs Homography) a control::PlaneHomographyController on that plane, for a scene with relief
+  (\p legs Fundamental, as the matcher's MatchOptions::geometry says it) a control::EssentialMatrixController,
+  the plane giving its translation's scale. A view without a plane gets \p config's method with its own Z*.
   \throw siftvs::Exception (InvalidArgument) for a null memory; the factory throws as makeController().
 */
 control::RouteFollower::ControllerFactory routeControllers(std::shared_ptr<const VisualMemory> memory,
-                                                           const control::ControllerConfig &config);
+                                                           const control::ControllerConfig &config,
+                                                           Geometry legs = Geometry::Homography);
 
 } // namespace siftvs::perception
 
