@@ -43,6 +43,9 @@ void requireCost(const RouteCost &cost)
   if (cost.referenceMatches == 0) {
     invalid("planRoute", "the reference matches must be > 0");
   }
+  if (cost.fallbackMinMatches == 0 || cost.fallbackMinMatches > cost.minMatches) {
+    invalid("planRoute", "the fallback's least matches must be in [1, minMatches]");
+  }
 }
 
 } // namespace
@@ -93,13 +96,11 @@ double linkCost(std::size_t matches, double inlierRatio, std::size_t minMatches,
 }
 
 
-// Dijkstra from a virtual node (the current image) linked to the candidates
-Route planRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candidates, std::size_t goal,
-                const RouteCost &cost)
+// Dijkstra from a virtual node (the current image) linked to the candidates, over links of linkMinMatches
+Route cheapestRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candidates, std::size_t goal,
+                    const RouteCost &cost, std::size_t linkMinMatches)
 {
-  requireCost(cost);
   const std::size_t n = graph.viewCount();
-  requireView("planRoute", "goal", goal, n);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::vector<double> distance(n, kInf);
@@ -107,7 +108,6 @@ Route planRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candid
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   for (const ViewCandidate &c : candidates) {
-    requireView("planRoute", "candidate", c.view, n);
     const double d = linkCost(c.matches, c.inlierRatio, cost.minStartMatches, cost);
     if (d < distance[c.view]) {
       distance[c.view] = d;
@@ -123,7 +123,7 @@ Route planRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candid
     for (const std::size_t index : graph.linksOf(view)) {
       const ViewLink &link = graph.links()[index];
       const std::size_t next = ViewGraph::otherEnd(link, view);
-      const double candidate = d + linkCost(link.matches, link.inlierRatio, cost.minMatches, cost);
+      const double candidate = d + linkCost(link.matches, link.inlierRatio, linkMinMatches, cost);
       if (candidate < distance[next]) {
         distance[next] = candidate;
         previous[next] = view;
@@ -138,6 +138,23 @@ Route planRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candid
   route.cost = distance[goal];
   for (std::size_t view = goal; view != kNone; view = previous[view]) {
     route.views.insert(route.views.begin(), view);
+  }
+  return route;
+}
+
+
+// on the strong links, else on the links a hand-over can still use
+Route planRoute(const ViewGraph &graph, const std::vector<ViewCandidate> &candidates, std::size_t goal,
+                const RouteCost &cost)
+{
+  requireCost(cost);
+  requireView("planRoute", "goal", goal, graph.viewCount());
+  for (const ViewCandidate &c : candidates) {
+    requireView("planRoute", "candidate", c.view, graph.viewCount());
+  }
+  Route route = cheapestRoute(graph, candidates, goal, cost, cost.minMatches);
+  if (route.views.empty() && cost.fallbackMinMatches < cost.minMatches) {
+    route = cheapestRoute(graph, candidates, goal, cost, cost.fallbackMinMatches);
   }
   return route;
 }

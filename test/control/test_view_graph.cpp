@@ -112,10 +112,32 @@ TEST(PlanRoute, EmptyWithoutAUsableRoute)
 {
   ViewGraph g(3);
   g.addLink(link(2, 1, 200));
-  g.addLink(link(1, 0, 59)); // unusable
+  g.addLink(link(1, 0, 29)); // unusable, even as a fallback (30)
   EXPECT_TRUE(planRoute(g, {{2, 100, 0.7}}, 0).views.empty());
   EXPECT_TRUE(planRoute(g, {}, 0).views.empty());
   EXPECT_TRUE(planRoute(g, {{2, 100, 0.1}}, 0).views.empty()); // the start link's inlier ratio too low
+}
+
+
+TEST(PlanRoute, WeakLinksOnlyWhenNoStrongRouteExists)
+{
+  // the strong links reach the goal in three: the 40-match shortcut 3 - 0 stays unused
+  EXPECT_EQ(planRoute(chain(), {{3, 100, 0.7}}, 0).views, (Views{3, 2, 1, 0}));
+  // a cluster {2, 3} linked to the goal's side by 35 matches only: the route takes that link
+  ViewGraph g(4);
+  g.addLink(link(3, 2, 200));
+  g.addLink(link(2, 1, 35));
+  g.addLink(link(1, 0, 200));
+  const RouteCost cost;
+  const Route r = planRoute(g, {{3, 100, 0.7}}, 0, cost);
+  EXPECT_EQ(r.views, (Views{3, 2, 1, 0}));
+  EXPECT_NEAR(r.cost,
+              linkCost(100, 0.7, cost.minStartMatches, cost) + 2 * linkCost(200, 0.8, cost.minMatches, cost) +
+                  linkCost(35, 0.8, cost.fallbackMinMatches, cost),
+              1e-12);
+  RouteCost strict;
+  strict.fallbackMinMatches = strict.minMatches; // no fallback
+  EXPECT_TRUE(planRoute(g, {{3, 100, 0.7}}, 0, strict).views.empty());
 }
 
 
@@ -147,6 +169,11 @@ TEST(PlanRoute, RefusesBadArguments)
   bad = RouteCost();
   bad.minInlierRatio = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(planRoute(g, {}, 0, bad), Exception);
+  for (const std::size_t fallback : {std::size_t{0}, RouteCost().minMatches + 1}) {
+    bad = RouteCost();
+    bad.fallbackMinMatches = fallback;
+    EXPECT_THROW(planRoute(g, {}, 0, bad), Exception) << fallback;
+  }
 }
 
 } // namespace

@@ -69,14 +69,18 @@ private:
   with \f$ m \f$ its verified matches, \f$ m_0 \f$ = #referenceMatches and \f$ \kappa \f$ = #overlapWeight.
   With the defaults a usable link costs at most 1.5, so a route with fewer hops always wins, and among
   routes of as many hops the one whose views overlap most (the matches each hand-over will have).
+  When no route exists on such links, links down to #fallbackMinMatches are usable too: the hand-over
+  itself needs that many of the next view (HandOverOptions::minMatches), and far off the normal some
+  clusters of key views link to the rest by 50-odd matches only (docs/large-views.md).
 */
 struct RouteCost
 {
-  std::size_t minMatches = 60;       //!< fewest verified correspondences of a usable link between key views
-  std::size_t minStartMatches = 20;  //!< fewest of a usable link from the current image to a candidate
-  double minInlierRatio = 0.25;      //!< lowest inlier ratio of a usable link
-  std::size_t referenceMatches = 60; //!< \f$ m_0 \f$ > 0: the matches of a link that costs 1 + #overlapWeight
-  double overlapWeight = 0.5;        //!< \f$ \kappa \f$ >= 0: 0 counts hops only
+  std::size_t minMatches = 60;         //!< fewest verified correspondences of a usable link between key views
+  std::size_t fallbackMinMatches = 30; //!< in [1, #minMatches]: fewest of a link when no route exists without it
+  std::size_t minStartMatches = 20;    //!< fewest of a usable link from the current image to a candidate
+  double minInlierRatio = 0.25;        //!< lowest inlier ratio of a usable link
+  std::size_t referenceMatches = 60;   //!< \f$ m_0 \f$ > 0: the matches of a link that costs 1 + #overlapWeight
+  double overlapWeight = 0.5;          //!< \f$ \kappa \f$ >= 0: 0 counts hops only
 };
 
 /*!
