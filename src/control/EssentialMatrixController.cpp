@@ -146,7 +146,11 @@ std::size_t inFront(const Eigen::Matrix3d &R, const Eigen::Vector3d &t, const Co
 // the plane checked as the homography controller checks it
 EssentialMatrixController::EssentialMatrixController(const PlaneDepth &desiredPlane, double gain, double maxLinear,
                                                      double maxAngular)
-  : m_plane(desiredPlane), m_gain(gain), m_maxLinear(maxLinear), m_maxAngular(maxAngular)
+  : m_plane(desiredPlane),
+    m_gain(gain),
+    m_maxLinear(maxLinear),
+    m_maxAngular(maxAngular),
+    m_planar(desiredPlane, gain, maxLinear, maxAngular) // checks them too
 {
   if (!(std::isfinite(desiredPlane.A) && std::isfinite(desiredPlane.B) && std::isfinite(desiredPlane.C) &&
         desiredPlane.C > 0.0)) {
@@ -181,8 +185,21 @@ const vpColVector &EssentialMatrixController::computeControlLaw(const Correspond
   if (parallax < kMinParallax) {
     return lawOn(pureRotation, Eigen::Vector3d::Zero(), 0.0, t0);
   }
-  // E by least squares, then again without the correspondences far off it (verification lets some through)
-  const Eigen::Matrix3d first = leastSquaresEssential(correspondences, {});
+  // E by least squares, then again without the correspondences far off it (verification lets some through);
+  // points on one plane leave E undetermined but give that plane's homography
+  Eigen::Matrix3d first;
+  try {
+    first = leastSquaresEssential(correspondences, {});
+  }
+  catch (const Exception &e) {
+    if (e.code() != Exception::Code::DegeneratePointSet) {
+      throw;
+    }
+    m_twist = m_planar.computeControlLaw(correspondences);
+    m_error = m_planar.error();
+    m_timings = m_planar.lastTimings();
+    return m_twist;
+  }
   m_ratios.clear();
   for (const Correspondence &c : correspondences) {
     m_ratios.push_back(sampson(first, c));

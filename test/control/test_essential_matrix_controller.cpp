@@ -1,8 +1,8 @@
 // EssentialMatrixController on points with relief (a plane and points up to 5 cm above it) seen from known
 // poses, the plane fronto-parallel or 60 deg oblique in the desired view: its error is the true pose error,
-// its twist ViSP's PBVS law within the limits; at the view's centre only the rotation; in a closed loop it
-// brings the camera to the desired pose along a nearly straight line; coplanar points, too few or NaN input
-// are refused.
+// its twist ViSP's PBVS law within the limits; at the view's centre only the rotation, for coplanar points
+// the plane's homography; in a closed loop it brings the camera to the desired pose along a nearly straight
+// line; too few or NaN input is refused.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -185,9 +185,22 @@ TEST(EssentialMatrixController, RefusesWhatItCannotUse)
   Correspondences bad = seen;
   bad[3].current.x = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(codeOf(bad), Exception::Code::InvalidValue);
-  const Scene flat(vpMath::rad(40.0), 0.3, 0.0, 2); // every point on the plane
-  EXPECT_EQ(codeOf(flat.seenFrom(vpHomogeneousMatrix(0.05, 0.02, 0.01, 0.1, 0.0, 0.3))),
-            Exception::Code::DegeneratePointSet);
+}
+
+
+// every point on the plane: E undetermined, the plane's homography gives the pose
+TEST(EssentialMatrixController, CoplanarPointsTakeThePlanesHomography)
+{
+  const Scene flat(vpMath::rad(40.0), 0.3, 0.0, 2);
+  EssentialMatrixController c(planeOf(flat.normal, flat.distance), 1.0, 10.0, 10.0);
+  const vpHomogeneousMatrix cdMc(0.05, 0.02, 0.01, 0.1, 0.0, 0.3);
+  c.computeControlLaw(flat.seenFrom(cdMc));
+  const vpTranslationVector t = cdMc.getTranslationVector();
+  const vpThetaUVector tu(cdMc.getRotationMatrix());
+  for (unsigned int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(c.error()[i], t[i], kPoseTolerance) << i;
+    EXPECT_NEAR(c.error()[i + 3], tu[i], kPoseTolerance) << i;
+  }
 }
 
 

@@ -15,6 +15,7 @@
 #include <visp3/core/vpColVector.h>
 
 #include <siftvs/PlaneDepth.h>
+#include <siftvs/control/PlaneHomographyController.h>
 #include <siftvs/control/TwistController.h>
 
 namespace siftvs::control
@@ -42,10 +43,12 @@ namespace siftvs::control
   E is not determined when the two views share their centre: when the best pure rotation leaves a median
   parallax below 0.003 rad (1.5 px at a 500 px focal length; about 1 mm of translation at 0.3 m) the pose is
   that rotation and no translation, so the controller settles at the view. Nor is E determined by coplanar
-  points (a flat target: use PlaneHomographyController).
+  points (the view sees only the reference plane, or matches only there): their pose is then the plane's
+  homography's, as PlaneHomographyController computes it.
 
   \throw siftvs::Exception (from computeControlLaw) TooFewCorrespondences below 8 correspondences,
-  DegeneratePointSet when E is not determined (coplanar points, too few points in front of both views),
+  DegeneratePointSet when neither E nor the plane's homography gives a pose (too few points in front of both
+  views, a failed decomposition),
   InvalidValue for non-finite input.
 */
 class EssentialMatrixController : public TwistController
@@ -77,8 +80,9 @@ private:
 
   PlaneDepth m_plane;
   double m_gain, m_maxLinear, m_maxAngular;
-  std::vector<double> m_ratios; //!< per-point scratch (parallax, residuals, depth ratios), reused
-  std::vector<char> m_use;      //!< the correspondences the refit of E keeps, reused
+  std::vector<double> m_ratios;       //!< per-point scratch (parallax, residuals, depth ratios), reused
+  std::vector<char> m_use;            //!< the correspondences the refit of E keeps, reused
+  PlaneHomographyController m_planar; //!< the pose of coplanar points
   vpColVector m_twist = vpColVector(6, 0.0);
   vpColVector m_error = vpColVector(6, 0.0);
   ControllerTimings m_timings;
