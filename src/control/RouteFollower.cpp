@@ -29,6 +29,9 @@ void requireOptions(const HandOverOptions &o)
   if (o.blendIterations < 0) {
     invalid("the blend takes >= 0 iterations");
   }
+  if (o.maxWaitIterations < 1) {
+    invalid("the wait at a view takes >= 1 iteration");
+  }
 }
 
 
@@ -116,6 +119,7 @@ public:
     m_blendStep = 0;
     m_weight = 0.0;
     m_near = false;
+    m_waited = 0;
     m_nextMatched = false;
     m_views.reset();
   }
@@ -185,6 +189,7 @@ public:
     m_timings = current.lastTimings();
     m_near = nearlyReached(m_twist, current.gain());
     m_weight = 0.0;
+    waitAtTheView();
     if (!hasNext() || !(m_blendStep > 0 || (m_near && m_nextMatched))) {
       return m_twist;
     }
@@ -223,6 +228,19 @@ public:
       m_near = false;
     }
     return m_twist;
+  }
+
+  //! Counts the iterations at a nearly reached intermediate view without a hand-over; too many end the run.
+  void waitAtTheView()
+  {
+    m_waited = hasNext() && m_near && m_blendStep == 0 && !m_nextMatched ? m_waited + 1 : 0;
+    if (m_waited >= m_handOver.maxWaitIterations) {
+      throw Exception(Exception::Code::TooFewCorrespondences,
+                      "RouteFollower: key view " + std::to_string(m_route[m_leg]) + " reached, but the next view " +
+                          std::to_string(m_route[m_leg + 1]) + " gave fewer than " +
+                          std::to_string(m_handOver.minMatches) + " verified matches there for " +
+                          std::to_string(m_waited) + " iterations: the route cannot go on");
+    }
   }
 
   //! The current view's error (zeros before the first twist).
@@ -284,6 +302,7 @@ public:
   int m_blendStep = 0; // 0: no blend; i: the i-th blended twist was the last
   double m_weight = 0.0;
   bool m_near = false;        // the last twist said the current view is nearly reached
+  int m_waited = 0;           // iterations nearly at an intermediate view without a hand-over
   bool m_nextMatched = false; // this iteration's image matched the next view well enough
   Correspondences m_next;     // ... its correspondences
   ObservationStats m_stats;

@@ -2,7 +2,7 @@
 // planned route, hands over only when the current view is nearly reached and the next one matches,
 // bounds the twist's change at a switch by the blend, never drops the twist to zero at an
 // intermediate view, backs out of a blend when the next view is lost, and stops the loop with a
-// clear reason when no route exists.
+// clear reason when no route exists or a view reached has no next view matching.
 #include <cmath>
 #include <functional>
 #include <map>
@@ -275,6 +275,23 @@ TEST(RouteFollower, NoCandidateOrNoRouteStopsTheLoopAsTooFewMatches)
 }
 
 
+TEST(RouteFollower, AViewReachedWhoseNextNeverMatchesStopsTheLoop)
+{
+  Fixture fx;
+  fx.views.matches = [](std::size_t view, int) { return view == 1 ? 3 : 100; }; // view 1 never matches
+  fx.script = [](std::size_t, int) { return along(0, 0.1); }; // near view 2 from the first twist (13 mm)
+  RouteFollower f(fx.views, fx.factory());
+  SimulatorCameraRobot robot;
+  ServoLoop loop(f.observer(), f.controller(), robot);
+  const LoopOutcome outcome = loop.run();
+  EXPECT_EQ(outcome.reason, StopReason::TooFewMatches);
+  EXPECT_NE(outcome.message.find("key view 2 reached, but the next view 1"), std::string::npos) << outcome.message;
+  EXPECT_EQ(outcome.iterations, HandOverOptions().maxWaitIterations - 1); // the last twist was never sent
+  EXPECT_EQ(f.currentView(), 2u);
+  EXPECT_TRUE(f.handOvers().empty());
+}
+
+
 TEST(RouteFollower, RunsInTheServoLoopToTheGoal)
 {
   Fixture fx;
@@ -318,6 +335,9 @@ TEST(RouteFollower, RefusesBadSettings)
   EXPECT_THROW(RouteFollower(fx.views, nullptr), Exception);
   HandOverOptions o;
   o.blendIterations = -1;
+  EXPECT_THROW(RouteFollower(fx.views, fx.factory(), RouteCost(), o), Exception);
+  o = HandOverOptions();
+  o.maxWaitIterations = 0;
   EXPECT_THROW(RouteFollower(fx.views, fx.factory(), RouteCost(), o), Exception);
   o = HandOverOptions();
   o.nearTranslation = std::nan("");

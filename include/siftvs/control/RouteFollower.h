@@ -34,7 +34,9 @@ namespace siftvs::control
   \f$ \mathbf v = (1 - w)\,\mathbf v_k + w\,\mathbf v_{k+1} \f$ with \f$ w = i/n \f$, \f$ i = 1..n \f$,
   so that a switch changes the twist by at most \f$ \|\mathbf v_{k+1} - \mathbf v_k\|/n \f$ per iteration
   (plus the controllers' own change); 0 switches at once. The servo never stops at an intermediate view:
-  it hands over while the twist still moves it.
+  it hands over while the twist still moves it. A view nearly reached for #maxWaitIterations iterations
+  without a hand-over (the next view does not match there) ends the run with TooFewCorrespondences
+  rather than letting the loop settle short of the goal.
 */
 struct HandOverOptions
 {
@@ -42,6 +44,7 @@ struct HandOverOptions
   double nearRotation = 5.0 * 3.14159265358979323846 / 180; //!< rad
   std::size_t minMatches = 30;                              //!< verified correspondences the next view must give
   int blendIterations = 5;                                  //!< n >= 0
+  int maxWaitIterations = 25;                               //!< >= 1: 1 s at the 40 ms period
 };
 
 //! One hand-over of a run: from which key view to which, when it started and ended (iterations of the run).
