@@ -195,10 +195,7 @@ const vpColVector &EssentialMatrixController::computeControlLaw(const Correspond
     if (e.code() != Exception::Code::DegeneratePointSet) {
       throw;
     }
-    m_twist = m_planar.computeControlLaw(correspondences);
-    m_error = m_planar.error();
-    m_timings = m_planar.lastTimings();
-    return m_twist;
+    return planarLaw(correspondences);
   }
   m_ratios.clear();
   for (const Correspondence &c : correspondences) {
@@ -239,9 +236,8 @@ const vpColVector &EssentialMatrixController::computeControlLaw(const Correspond
       }
     }
   }
-  if (2 * best < correspondences.size()) {
-    throw Exception(Exception::Code::DegeneratePointSet,
-                    "EssentialMatrixController: no decomposition of E puts half the points in front of both views");
+  if (2 * best < correspondences.size()) { // an E of nearly coplanar points, fitted to their noise
+    return planarLaw(correspondences);
   }
   // the translation's length: the plane's depth over the unit-baseline depth, median over the points in front
   m_ratios.clear();
@@ -258,6 +254,16 @@ const vpColVector &EssentialMatrixController::computeControlLaw(const Correspond
   }
   std::nth_element(m_ratios.begin(), m_ratios.begin() + static_cast<long>(m_ratios.size() / 2), m_ratios.end());
   return lawOn(R, t, m_ratios[m_ratios.size() / 2], t0);
+}
+
+
+// the plane's homography's twist, for points that leave E undetermined
+const vpColVector &EssentialMatrixController::planarLaw(const Correspondences &correspondences)
+{
+  m_twist = m_planar.computeControlLaw(correspondences);
+  m_error = m_planar.error();
+  m_timings = m_planar.lastTimings();
+  return m_twist;
 }
 
 

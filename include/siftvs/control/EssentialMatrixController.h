@@ -44,11 +44,12 @@ namespace siftvs::control
   parallax below 0.003 rad (1.5 px at a 500 px focal length; about 1 mm of translation at 0.3 m) the pose is
   that rotation and no translation, so the controller settles at the view. Nor is E determined by coplanar
   points (the view sees only the reference plane, or matches only there): their pose is then the plane's
-  homography's, as PlaneHomographyController computes it.
+  homography's, as PlaneHomographyController computes it; so is the pose of points whose E puts fewer than
+  half of them in front of both views (an E fitted to the noise of nearly coplanar points).
 
   \throw siftvs::Exception (from computeControlLaw) TooFewCorrespondences below 8 correspondences,
-  DegeneratePointSet when neither E nor the plane's homography gives a pose (too few points in front of both
-  views, a failed decomposition),
+  DegeneratePointSet when neither E nor the plane's homography gives a pose (no point in front of both views
+  meets the plane, a failed decomposition),
   InvalidValue for non-finite input.
 */
 class EssentialMatrixController : public TwistController
@@ -74,6 +75,8 @@ public:
   double gain() const override { return m_gain; }
 
 private:
+  //! The twist of the plane's homography (PlaneHomographyController), for points that leave E undetermined.
+  const vpColVector &planarLaw(const Correspondences &correspondences);
   //! The twist of the pose (R, t) with t in units of \p metres, its times counted from \p t0.
   const vpColVector &lawOn(const Eigen::Matrix3d &R, const Eigen::Vector3d &t, double metres,
                            std::chrono::steady_clock::time_point t0);
