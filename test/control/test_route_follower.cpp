@@ -190,7 +190,9 @@ TEST(RouteFollower, HandsOverOnlyNearTheViewAndWhenTheNextMatches)
   Fixture fx;
   // view 1 does not match before capture 20
   fx.views.matches = [](std::size_t view, int capture) { return view == 1 && capture < 20 ? 3 : 100; };
-  RouteFollower f(fx.views, fx.factory());
+  HandOverOptions waitLonger;
+  waitLonger.maxWaitIterations = 30; // near view 2 for 20 iterations before view 1 matches
+  RouteFollower f(fx.views, fx.factory(), RouteCost(), waitLonger);
   Correspondences c;
   for (int k = 0; k < 30; ++k) {
     f.observer().observe(c);

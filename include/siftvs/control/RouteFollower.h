@@ -44,7 +44,7 @@ struct HandOverOptions
   double nearRotation = 5.0 * 3.14159265358979323846 / 180; //!< rad
   std::size_t minMatches = 30;                              //!< verified correspondences the next view must give
   int blendIterations = 5;                                  //!< n >= 0
-  int maxWaitIterations = 25;                               //!< >= 1: 1 s at the 40 ms period
+  int maxWaitIterations = 10;                               //!< >= 1: 0.4 s at the 40 ms period
 };
 
 //! One hand-over of a run: from which key view to which, when it started and ended (iterations of the run).
