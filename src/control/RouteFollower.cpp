@@ -189,9 +189,8 @@ public:
     m_timings = current.lastTimings();
     m_near = nearlyReached(m_twist, current.gain());
     m_weight = 0.0;
-    waitAtTheView();
     if (!hasNext() || !(m_blendStep > 0 || (m_near && m_nextMatched))) {
-      return m_twist;
+      return stayWithTheCurrentView();
     }
     if (!m_nextMatched) { // the next view was lost during the blend: back to the current one
       m_blendStep = 0;
@@ -210,8 +209,9 @@ public:
         m_blendStep = 0;
         m_handOvers.pop_back();
       }
-      return m_twist;
+      return stayWithTheCurrentView();
     }
+    m_waited = 0;
     if (m_blendStep == 0) {
       m_handOvers.push_back(HandOver{m_route[m_leg], m_route[m_leg + 1], iteration, -1});
     }
@@ -230,17 +230,19 @@ public:
     return m_twist;
   }
 
-  //! Counts the iterations at a nearly reached intermediate view without a hand-over; too many end the run.
-  void waitAtTheView()
+  //! The current view's twist alone; near an intermediate view that counts as waiting, and too long a wait
+  //! (the next view neither matches nor gives a twist there) ends the run.
+  const vpColVector &stayWithTheCurrentView()
   {
-    m_waited = hasNext() && m_near && m_blendStep == 0 && !m_nextMatched ? m_waited + 1 : 0;
+    m_waited = hasNext() && m_near ? m_waited + 1 : 0;
     if (m_waited >= m_handOver.maxWaitIterations) {
       throw Exception(Exception::Code::TooFewCorrespondences,
                       "RouteFollower: key view " + std::to_string(m_route[m_leg]) + " reached, but the next view " +
-                          std::to_string(m_route[m_leg + 1]) + " gave fewer than " +
-                          std::to_string(m_handOver.minMatches) + " verified matches there for " +
+                          std::to_string(m_route[m_leg + 1]) + " gave no hand-over there (fewer than " +
+                          std::to_string(m_handOver.minMatches) + " verified matches, or no twist) for " +
                           std::to_string(m_waited) + " iterations: the route cannot go on");
     }
+    return m_twist;
   }
 
   //! The current view's error (zeros before the first twist).

@@ -294,6 +294,32 @@ TEST(RouteFollower, AViewReachedWhoseNextNeverMatchesStopsTheLoop)
 }
 
 
+TEST(RouteFollower, AViewReachedWhoseNextGivesNoTwistStopsTheLoop)
+{
+  Fixture fx;
+  struct Failing : ScriptedController
+  {
+    Failing() : ScriptedController(1, [](int) { return vpColVector(6, 0.0); }) {}
+    const vpColVector &computeControlLaw(const Correspondences &) override
+    {
+      throw Exception(Exception::Code::DegeneratePointSet, "no twist");
+    }
+  };
+  RouteFollower f(fx.views, [&fx](std::size_t view) -> std::unique_ptr<TwistController> {
+    if (view == 1) {
+      return std::make_unique<Failing>();
+    }
+    return std::make_unique<ScriptedController>(view, [](int) { return along(0, 0.1); });
+  });
+  SimulatorCameraRobot robot;
+  ServoLoop loop(f.observer(), f.controller(), robot);
+  const LoopOutcome outcome = loop.run();
+  EXPECT_EQ(outcome.reason, StopReason::TooFewMatches);
+  EXPECT_NE(outcome.message.find("gave no hand-over there"), std::string::npos) << outcome.message;
+  EXPECT_EQ(f.currentView(), 2u);
+}
+
+
 TEST(RouteFollower, RunsInTheServoLoopToTheGoal)
 {
   Fixture fx;

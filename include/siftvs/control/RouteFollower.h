@@ -35,8 +35,8 @@ namespace siftvs::control
   so that a switch changes the twist by at most \f$ \|\mathbf v_{k+1} - \mathbf v_k\|/n \f$ per iteration
   (plus the controllers' own change); 0 switches at once. The servo never stops at an intermediate view:
   it hands over while the twist still moves it. A view nearly reached for #maxWaitIterations iterations
-  without a hand-over (the next view does not match there) ends the run with TooFewCorrespondences
-  rather than letting the loop settle short of the goal.
+  without a hand-over (the next view neither matches there nor gives a twist) ends the run with
+  TooFewCorrespondences rather than letting the loop settle short of the goal.
 */
 struct HandOverOptions
 {
