@@ -80,6 +80,7 @@ public:
     std::vector<std::string> featureNames() const override { return m_impl.featureNames(); }
     ControllerTimings lastTimings() const override { return m_impl.m_timings; }
     double gain() const override { return m_impl.gain(); }
+    bool maySettle() const override { return !m_impl.hasNext(); } // only at the goal view
 
   private:
     Impl &m_impl;

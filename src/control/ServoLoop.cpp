@@ -205,7 +205,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
     outcome.message = std::string(toString(status.stop)) + ": " + status.message;
     return true;
   }
-  if (settled(v)) {
+  if (settled(v) && m_controller.maySettle()) {
     outcome.reason = StopReason::Settled;
     outcome.message = settledMessage(m_options.settle);
     return true;

@@ -281,7 +281,8 @@ TEST(RouteFollower, AViewReachedWhoseNextNeverMatchesStopsTheLoop)
 {
   Fixture fx;
   fx.views.matches = [](std::size_t view, int) { return view == 1 ? 3 : 100; }; // view 1 never matches
-  fx.script = [](std::size_t, int) { return along(0, 0.1); }; // near view 2 from the first twist (13 mm)
+  // near view 2 from the first twist (13 mm), then still: the loop would settle there after a few iterations
+  fx.script = [](std::size_t, int k) { return along(0, 0.1 * std::pow(0.3, k)); };
   RouteFollower f(fx.views, fx.factory());
   SimulatorCameraRobot robot;
   ServoLoop loop(f.observer(), f.controller(), robot);

@@ -56,7 +56,8 @@ public:
   bool tooFew = false; // throw TooFewCorrespondences, else DegeneratePointSet
   double first = 0.01; // m/s
   double ratio = 0.5;
-  double wz = 0.0; // rad/s, every call
+  double wz = 0.0;    // rad/s, every call
+  int settleFrom = 0; // maySettle() from this call on
 
   const vpColVector &computeControlLaw(const Correspondences &) override
   {
@@ -72,6 +73,7 @@ public:
     return m_twist;
   }
   const vpColVector &error() const override { return m_error; }
+  bool maySettle() const override { return calls > settleFrom; }
   std::vector<std::string> featureNames() const override { return {"a", "b"}; }
   ControllerTimings lastTimings() const override { return {0.25, 0.5}; }
   double gain() const override { return 1.0; }
@@ -188,6 +190,17 @@ TEST(ServoLoop, SettlesWhenTheCommandedMotionStaysSmall)
     EXPECT_GE(r.times.control, 0.5);
     EXPECT_FALSE(r.hasGroundTruth);
   }
+}
+
+TEST(ServoLoop, AControllerWhoseGoalIsAheadDefersTheSettle)
+{
+  Parts p;
+  p.controller.settleFrom = 20; // as a route still at an intermediate view until then
+  LoopOptions options;
+  options.settle.translation = 1e-4;
+  const LoopOutcome o = runLoop(p, options); // would settle after 11 (above)
+  EXPECT_EQ(o.reason, StopReason::Settled) << o.message;
+  EXPECT_EQ(o.iterations, 21);
 }
 
 TEST(ServoLoop, JitterAboutZeroSettlesAndOscillationDoesNot)

@@ -55,6 +55,12 @@ public:
   virtual ControllerTimings lastTimings() const = 0;
   //! Gain \f$ \lambda \f$ of \f$ \mathbf v = -\lambda \widehat{L^{+}} \mathbf e \f$ (1/s).
   virtual double gain() const = 0;
+  /*!
+    Whether a small twist now means the servo is done, so that ServoLoop may settle: true unless the
+    controller's goal is still ahead (RouteFollower at an intermediate key view, which stops the run
+    itself when it cannot go on).
+  */
+  virtual bool maySettle() const { return true; }
 };
 
 } // namespace siftvs::control
