@@ -209,7 +209,17 @@ const vpColVector &EssentialMatrixController::computeControlLaw(const Correspond
     m_use[k] = sampson(first, correspondences[k]) <= limit ? 1 : 0;
     kept += m_use[k];
   }
-  const Eigen::Matrix3d refit = kept >= kMinCorrespondences ? leastSquaresEssential(correspondences, m_use) : first;
+  Eigen::Matrix3d refit = first;
+  if (kept >= kMinCorrespondences) {
+    try {
+      refit = leastSquaresEssential(correspondences, m_use);
+    }
+    catch (const Exception &e) { // the kept points alone too flat: the first fit stands
+      if (e.code() != Exception::Code::DegeneratePointSet) {
+        throw;
+      }
+    }
+  }
   // E = U diag(1, 1, 0) V^T, U and V rotations; R = U W V^T or U W^T V^T, t = +-u3
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(refit, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d U = svd.matrixU(), V = svd.matrixV();
