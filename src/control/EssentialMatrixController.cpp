@@ -140,20 +140,11 @@ std::size_t inFront(const Eigen::Matrix3d &R, const Eigen::Vector3d &t, const Co
   return count;
 }
 
-} // namespace
 
-
-// the plane checked as the homography controller checks it
-EssentialMatrixController::EssentialMatrixController(const PlaneDepth &desiredPlane, double gain, double maxLinear,
-                                                     double maxAngular)
-  : m_plane(desiredPlane),
-    m_gain(gain),
-    m_maxLinear(maxLinear),
-    m_maxAngular(maxAngular),
-    m_planar(desiredPlane, gain, maxLinear, maxAngular) // checks them too
+// the plane, once it and the gains are checked (the errors name this controller)
+PlaneDepth checked(const PlaneDepth &plane, double gain, double maxLinear, double maxAngular)
 {
-  if (!(std::isfinite(desiredPlane.A) && std::isfinite(desiredPlane.B) && std::isfinite(desiredPlane.C) &&
-        desiredPlane.C > 0.0)) {
+  if (!(std::isfinite(plane.A) && std::isfinite(plane.B) && std::isfinite(plane.C) && plane.C > 0.0)) {
     throw Exception(Exception::Code::InvalidArgument,
                     "EssentialMatrixController: the desired plane must be finite and in front of the camera (C > 0)");
   }
@@ -161,7 +152,21 @@ EssentialMatrixController::EssentialMatrixController(const PlaneDepth &desiredPl
     throw Exception(Exception::Code::InvalidArgument,
                     "EssentialMatrixController: the gain and the speed limits must be finite and > 0");
   }
+  return plane;
 }
+
+} // namespace
+
+
+// the plane checked as the homography controller checks it
+EssentialMatrixController::EssentialMatrixController(const PlaneDepth &desiredPlane, double gain, double maxLinear,
+                                                     double maxAngular)
+  : m_plane(checked(desiredPlane, gain, maxLinear, maxAngular)), // before m_planar, which would name itself
+    m_gain(gain),
+    m_maxLinear(maxLinear),
+    m_maxAngular(maxAngular),
+    m_planar(desiredPlane, gain, maxLinear, maxAngular)
+{}
 
 
 // E, its decomposition by the points in front, the scale from the plane, the PBVS twist within the limits
@@ -300,9 +305,6 @@ const vpColVector &EssentialMatrixController::lawOn(const Eigen::Matrix3d &R, co
 
 
 // the rows of error()
-std::vector<std::string> EssentialMatrixController::featureNames() const
-{
-  return {"t_x", "t_y", "t_z", "theta_u_x", "theta_u_y", "theta_u_z"};
-}
+std::vector<std::string> EssentialMatrixController::featureNames() const { return poseErrorNames(); }
 
 } // namespace siftvs::control

@@ -94,9 +94,6 @@ const vpColVector &PlaneHomographyController::computeControlLaw(const Correspond
 
 
 // the rows of error()
-std::vector<std::string> PlaneHomographyController::featureNames() const
-{
-  return {"t_x", "t_y", "t_z", "theta_u_x", "theta_u_y", "theta_u_z"};
-}
+std::vector<std::string> PlaneHomographyController::featureNames() const { return poseErrorNames(); }
 
 } // namespace siftvs::control

@@ -8,6 +8,10 @@
 namespace siftvs::control
 {
 
+// the rows of (c*_t_c, theta u)
+std::vector<std::string> poseErrorNames() { return {"t_x", "t_y", "t_z", "theta_u_x", "theta_u_y", "theta_u_z"}; }
+
+
 // PBVS on (c*_t_c, theta u), then one scale for both speeds
 bool poseTwist(const vpRotationMatrix &cRd, const vpTranslationVector &ctd, double metres, double gain,
                double maxLinear, double maxAngular, vpColVector &twist, vpColVector &error)

@@ -8,6 +8,9 @@
 #ifndef SIFTVS_CONTROL_POSETWIST_H
 #define SIFTVS_CONTROL_POSETWIST_H
 
+#include <string>
+#include <vector>
+
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
@@ -22,6 +25,9 @@ namespace siftvs::control
   \param[out] twist the twist (6). \param[out] error \f$ ({}^{c^*}\mathbf t_c, \theta\mathbf u({}^{c^*}\mathbf R_c)) \f$ (m, rad).
   \return false when the twist is not finite (nothing is then to be sent).
 */
+//! The rows of a pose-based controller's error(): translation (m), then theta u (rad).
+std::vector<std::string> poseErrorNames();
+
 bool poseTwist(const vpRotationMatrix &cRd, const vpTranslationVector &ctd, double metres, double gain,
                double maxLinear, double maxAngular, vpColVector &twist, vpColVector &error);
 

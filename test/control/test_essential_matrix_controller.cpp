@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -17,66 +18,22 @@
 #include <siftvs/control/ServoLoop.h>
 #include <siftvs/control/SimulatorCameraRobot.h>
 
+#include "PoseScenes.h"
+
 namespace siftvs::control
 {
 namespace
 {
 
+using test::planeOf;
+
 constexpr double kPoseTolerance = 1e-7; // m, rad: E from exact points, through a 9x9 eigensolver
 constexpr double kReliefShare = 0.3;    // of the points, above the plane (the median depth ratio stays the plane's)
-
-// the plane of a desired view: unit normal n (desired frame) at distance d, as 1/Z = A x + B y + C
-PlaneDepth planeOf(const vpColVector &n, double d) { return PlaneDepth{n[0] / d, n[1] / d, n[2] / d}; }
-
-
-// the desired view sees the plane with this normal (tilted by `tilt` rad about x) at distance d, and
-// kReliefShare of the points up to `relief` m above it, towards the camera
-struct Scene
-{
-  vpColVector normal = vpColVector(3, 0.0);
-  double distance = 0.3;
-  std::vector<vpColVector> points; // desired frame
-
-  Scene(double tilt, double d, double relief, unsigned int seed) : distance(d)
-  {
-    normal[1] = -std::sin(tilt);
-    normal[2] = std::cos(tilt);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-0.35, 0.35), h(0.0, 1.0);
-    while (points.size() < 80) {
-      const double x = u(rng), y = u(rng);
-      const double s = d / (normal[0] * x + normal[1] * y + normal[2]); // the ray met with the plane
-      const double above = h(rng) < kReliefShare ? relief * h(rng) : 0.0;
-      vpColVector p(4);
-      for (unsigned int i = 0; i < 3; ++i) {
-        p[i] = s * (i == 0 ? x : i == 1 ? y : 1.0) - above * normal[i];
-      }
-      p[3] = 1.0;
-      points.push_back(p);
-    }
-  }
-
-  // the correspondences seen from the current camera at cdMc
-  Correspondences seenFrom(const vpHomogeneousMatrix &cdMc) const
-  {
-    const vpHomogeneousMatrix cMcd = cdMc.inverse();
-    Correspondences out;
-    for (const vpColVector &p : points) {
-      const vpColVector q = cMcd * p;
-      Correspondence c;
-      c.desired = SiftPoint{p[0] / p[2], p[1] / p[2], 0.01, 0.0};
-      c.current = SiftPoint{q[0] / q[2], q[1] / q[2], 0.01, 0.0};
-      out.push_back(c);
-    }
-    return out;
-  }
-};
-
 
 TEST(EssentialMatrixController, ErrorAndTwistAreThePoseErrorsPbvs)
 {
   for (const double tiltDeg : {0.0, 30.0, 60.0}) {
-    const Scene scene(vpMath::rad(tiltDeg), 0.3, 0.05, 3);
+    const test::PoseScene scene(vpMath::rad(tiltDeg), 0.3, 3, 80, 0.05, kReliefShare);
     EssentialMatrixController c(planeOf(scene.normal, scene.distance), 2.0, 10.0, 10.0); // limits out of the way
     for (const vpHomogeneousMatrix &cdMc :
          {vpHomogeneousMatrix(0.02, -0.015, 0.03, vpMath::rad(4), vpMath::rad(-3), vpMath::rad(20)),
@@ -99,7 +56,7 @@ TEST(EssentialMatrixController, ErrorAndTwistAreThePoseErrorsPbvs)
 
 TEST(EssentialMatrixController, TheLimitsScaleTheWholeTwist)
 {
-  const Scene scene(vpMath::rad(30.0), 0.3, 0.05, 5);
+  const test::PoseScene scene(vpMath::rad(30.0), 0.3, 5, 80, 0.05, kReliefShare);
   EssentialMatrixController free(planeOf(scene.normal, scene.distance), 7.5, 100.0, 100.0);
   EssentialMatrixController limited(planeOf(scene.normal, scene.distance), 7.5, 0.2, 1.0);
   const Correspondences seen = scene.seenFrom(vpHomogeneousMatrix(0.1, 0.05, -0.08, 0.2, -0.1, 0.9));
@@ -120,7 +77,7 @@ TEST(EssentialMatrixController, TheLimitsScaleTheWholeTwist)
 // the hand-over's distance: a route switches 20 mm from a key view, where E must still be determined
 TEST(EssentialMatrixController, StillDeterminedTwoCentimetresFromTheView)
 {
-  const Scene scene(vpMath::rad(60.0), 0.3, 0.05, 7);
+  const test::PoseScene scene(vpMath::rad(60.0), 0.3, 7, 80, 0.05, kReliefShare);
   EssentialMatrixController c(planeOf(scene.normal, scene.distance), 1.0, 10.0, 10.0);
   const vpHomogeneousMatrix cdMc(0.012, -0.01, 0.012, vpMath::rad(3), vpMath::rad(-2), vpMath::rad(4));
   c.computeControlLaw(scene.seenFrom(cdMc));
@@ -133,16 +90,16 @@ TEST(EssentialMatrixController, StillDeterminedTwoCentimetresFromTheView)
 
 TEST(EssentialMatrixController, ServoesToAnObliqueViewAlongAStraightLine)
 {
-  const Scene scene(vpMath::rad(60.0), 0.25, 0.05, 9);
+  const test::PoseScene scene(vpMath::rad(60.0), 0.25, 9, 80, 0.05, kReliefShare);
   EssentialMatrixController c(planeOf(scene.normal, scene.distance), 7.5, 0.2, 1.0);
   const vpHomogeneousMatrix cdMc0(0.1, -0.12, -0.1, vpMath::rad(10), vpMath::rad(-15), vpMath::rad(60));
   SimulatorCameraRobot robot(cdMc0); // world frame = desired camera frame
   struct ReliefObserver : Observer
   {
-    const Scene &scene;
+    const test::PoseScene &scene;
     const Robot &robot;
     ObservationStats stats;
-    ReliefObserver(const Scene &s, const Robot &r) : scene(s), robot(r) {}
+    ReliefObserver(const test::PoseScene &s, const Robot &r) : scene(s), robot(r) {}
     void observe(Correspondences &out) override { out = scene.seenFrom(robot.pose()); }
     const ObservationStats &lastStats() const override { return stats; }
   } observer(scene, robot);
@@ -163,9 +120,15 @@ TEST(EssentialMatrixController, ServoesToAnObliqueViewAlongAStraightLine)
 
 TEST(EssentialMatrixController, RefusesWhatItCannotUse)
 {
-  const Scene scene(0.0, 0.3, 0.05, 1);
+  const test::PoseScene scene(0.0, 0.3, 1, 80, 0.05, kReliefShare);
   const PlaneDepth plane = planeOf(scene.normal, scene.distance);
-  EXPECT_THROW(EssentialMatrixController(PlaneDepth{0.0, 0.0, -1.0}, 1.0, 1.0, 1.0), Exception);
+  try {
+    EssentialMatrixController(PlaneDepth{0.0, 0.0, -1.0}, 1.0, 1.0, 1.0);
+    ADD_FAILURE() << "a plane behind the camera accepted";
+  }
+  catch (const Exception &e) {
+    EXPECT_NE(std::string(e.what()).find("EssentialMatrixController"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(EssentialMatrixController(PlaneDepth{std::nan(""), 0.0, 1.0}, 1.0, 1.0, 1.0), Exception);
   EXPECT_THROW(EssentialMatrixController(plane, 0.0, 1.0, 1.0), Exception);
   EXPECT_THROW(EssentialMatrixController(plane, 1.0, std::numeric_limits<double>::infinity(), 1.0), Exception);
@@ -191,7 +154,7 @@ TEST(EssentialMatrixController, RefusesWhatItCannotUse)
 // every point on the plane: E undetermined, the plane's homography gives the pose
 TEST(EssentialMatrixController, CoplanarPointsTakeThePlanesHomography)
 {
-  const Scene flat(vpMath::rad(40.0), 0.3, 0.0, 2);
+  const test::PoseScene flat(vpMath::rad(40.0), 0.3, 2, 80, 0.0, kReliefShare);
   EssentialMatrixController c(planeOf(flat.normal, flat.distance), 1.0, 10.0, 10.0);
   const vpHomogeneousMatrix cdMc(0.05, 0.02, 0.01, 0.1, 0.0, 0.3);
   c.computeControlLaw(flat.seenFrom(cdMc));
@@ -207,7 +170,7 @@ TEST(EssentialMatrixController, CoplanarPointsTakeThePlanesHomography)
 // at the view's centre E says nothing: the pose is the pure rotation, no translation, so the loop settles there
 TEST(EssentialMatrixController, AtTheViewsCentreOnlyTheRotation)
 {
-  const Scene scene(vpMath::rad(50.0), 0.3, 0.05, 4);
+  const test::PoseScene scene(vpMath::rad(50.0), 0.3, 4, 80, 0.05, kReliefShare);
   EssentialMatrixController c(planeOf(scene.normal, scene.distance), 1.0, 10.0, 10.0);
   // 0.2 mm: below what the parallax shows; the rotation takes up its flow, about t/Z = 7e-4 rad
   for (const auto &[shiftM, tolerance] : {std::pair{0.0, kPoseTolerance}, std::pair{0.0002, 1e-3}}) {

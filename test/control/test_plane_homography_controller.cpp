@@ -15,64 +15,21 @@
 #include <siftvs/control/ServoLoop.h>
 #include <siftvs/control/SimulatorCameraRobot.h>
 
+#include "PoseScenes.h"
+
 namespace siftvs::control
 {
 namespace
 {
 
+using test::planeOf;
+
 constexpr double kPoseTolerance = 1e-8; // m, rad: a homography of exact points
-
-// the plane of a desired view: unit normal n (desired frame) at distance d, as 1/Z = A x + B y + C
-PlaneDepth planeOf(const vpColVector &n, double d) { return PlaneDepth{n[0] / d, n[1] / d, n[2] / d}; }
-
-
-// the desired view sees the plane with this normal (tilted by `tilt` rad about x) at distance d
-struct Scene
-{
-  vpColVector normal = vpColVector(3, 0.0);
-  double distance = 0.3;
-  std::vector<vpColVector> points; // on the plane, desired frame
-
-  Scene(double tilt, double d, unsigned int seed) : distance(d)
-  {
-    normal[1] = -std::sin(tilt);
-    normal[2] = std::cos(tilt);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-0.35, 0.35);
-    while (points.size() < 60) {
-      // a ray through the desired image, met with the plane
-      const double x = u(rng), y = u(rng);
-      const double s = d / (normal[0] * x + normal[1] * y + normal[2]);
-      vpColVector p(4);
-      p[0] = s * x;
-      p[1] = s * y;
-      p[2] = s;
-      p[3] = 1.0;
-      points.push_back(p);
-    }
-  }
-
-  // the correspondences seen from the current camera at cdMc
-  Correspondences seenFrom(const vpHomogeneousMatrix &cdMc) const
-  {
-    const vpHomogeneousMatrix cMcd = cdMc.inverse();
-    Correspondences out;
-    for (const vpColVector &p : points) {
-      const vpColVector q = cMcd * p;
-      Correspondence c;
-      c.desired = SiftPoint{p[0] / p[2], p[1] / p[2], 0.01, 0.0};
-      c.current = SiftPoint{q[0] / q[2], q[1] / q[2], 0.01, 0.0};
-      out.push_back(c);
-    }
-    return out;
-  }
-};
-
 
 TEST(PlaneHomographyController, ErrorAndTwistAreThePoseErrorsPbvs)
 {
   for (const double tiltDeg : {0.0, 40.0, 70.0}) {
-    const Scene scene(vpMath::rad(tiltDeg), 0.3, 3);
+    const test::PoseScene scene(vpMath::rad(tiltDeg), 0.3, 3);
     PlaneHomographyController c(planeOf(scene.normal, scene.distance), 2.0, 10.0, 10.0); // limits out of the way
     const vpHomogeneousMatrix cdMc(0.02, -0.015, 0.03, vpMath::rad(4), vpMath::rad(-3), vpMath::rad(20));
     const vpColVector &v = c.computeControlLaw(scene.seenFrom(cdMc));
@@ -92,7 +49,7 @@ TEST(PlaneHomographyController, ErrorAndTwistAreThePoseErrorsPbvs)
 
 TEST(PlaneHomographyController, TheLimitsScaleTheWholeTwist)
 {
-  const Scene scene(vpMath::rad(30.0), 0.3, 5);
+  const test::PoseScene scene(vpMath::rad(30.0), 0.3, 5);
   PlaneHomographyController free(planeOf(scene.normal, scene.distance), 7.5, 100.0, 100.0);
   PlaneHomographyController limited(planeOf(scene.normal, scene.distance), 7.5, 0.2, 1.0);
   const Correspondences seen = scene.seenFrom(vpHomogeneousMatrix(0.1, 0.05, -0.08, 0.2, -0.1, 0.9));
@@ -112,16 +69,16 @@ TEST(PlaneHomographyController, TheLimitsScaleTheWholeTwist)
 
 TEST(PlaneHomographyController, ServoesToAnObliqueViewAlongAStraightLine)
 {
-  const Scene scene(vpMath::rad(70.0), 0.2, 9);
+  const test::PoseScene scene(vpMath::rad(70.0), 0.2, 9);
   PlaneHomographyController c(planeOf(scene.normal, scene.distance), 7.5, 0.2, 1.0);
   const vpHomogeneousMatrix cdMc0(0.1, -0.12, -0.1, vpMath::rad(10), vpMath::rad(-15), vpMath::rad(60));
   SimulatorCameraRobot robot(cdMc0); // world frame = desired camera frame
   struct PlaneObserver : Observer
   {
-    const Scene &scene;
+    const test::PoseScene &scene;
     const Robot &robot;
     ObservationStats stats;
-    PlaneObserver(const Scene &s, const Robot &r) : scene(s), robot(r) {}
+    PlaneObserver(const test::PoseScene &s, const Robot &r) : scene(s), robot(r) {}
     void observe(Correspondences &out) override { out = scene.seenFrom(robot.pose()); }
     const ObservationStats &lastStats() const override { return stats; }
   } observer(scene, robot);
@@ -140,7 +97,7 @@ TEST(PlaneHomographyController, ServoesToAnObliqueViewAlongAStraightLine)
 
 TEST(PlaneHomographyController, RefusesWhatItCannotUse)
 {
-  const Scene scene(0.0, 0.3, 1);
+  const test::PoseScene scene(0.0, 0.3, 1);
   const PlaneDepth plane = planeOf(scene.normal, scene.distance);
   EXPECT_THROW(PlaneHomographyController(PlaneDepth{0.0, 0.0, -1.0}, 1.0, 1.0, 1.0), Exception);
   EXPECT_THROW(PlaneHomographyController(PlaneDepth{std::nan(""), 0.0, 1.0}, 1.0, 1.0, 1.0), Exception);

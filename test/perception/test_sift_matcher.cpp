@@ -527,39 +527,6 @@ TEST(SiftMatcherApi, ViSPGrayAndBgrInputsAgree)
   }
 }
 
-// features extracted once for many references give what each match() would (a memory's pairs and localization)
-TEST(SiftMatcherApi, GivenFeaturesMatchAsExtractedOnes)
-{
-  const WarpedPair pair = makePair(kImage, rotationZoom(kImage, 20.0, 0.9));
-  const vpCameraParameters cam = cameraFor(kImage);
-  SiftMatcher matcher(cam);
-  matcher.setReference(pair.reference);
-  const vpImage<unsigned char> current = toVisp(pair.current);
-  const Correspondences extracted = matcher.match(current);
-  const MatchStats byMatch = matcher.lastStats();
-  matcher.resetTracking();
-  const std::shared_ptr<const Reference> features = Reference::create(current, cam, matcher.siftOptions());
-  Correspondences given;
-  SiftMatcherInternals::matchExtracted(matcher, current,
-                                       ExtractedFeatures{features->keypoints(), features->descriptors()}, given);
-  ASSERT_GE(extracted.size(), kMinCorrespondences);
-  ASSERT_EQ(given.size(), extracted.size());
-  for (std::size_t k = 0; k < given.size(); ++k) {
-    EXPECT_EQ(given[k].current.x, extracted[k].current.x);
-    EXPECT_EQ(given[k].current.y, extracted[k].current.y);
-    EXPECT_EQ(given[k].current.scale, extracted[k].current.scale);
-    EXPECT_EQ(given[k].desired.angle, extracted[k].desired.angle);
-  }
-  EXPECT_EQ(matcher.lastStats().keypoints, byMatch.keypoints);
-  EXPECT_EQ(matcher.lastStats().mutualMatches, byMatch.mutualMatches);
-  EXPECT_EQ(matcher.lastStats().inliers, byMatch.inliers);
-
-  const cv::Mat wrongWidth(static_cast<int>(features->keypoints().size()), 64, CV_32F, cv::Scalar(0));
-  EXPECT_THROW(SiftMatcherInternals::matchExtracted(matcher, current,
-                                                    ExtractedFeatures{features->keypoints(), wrongWidth}, given),
-               Exception);
-}
-
 // stats, index pairs, pixel pairs and the model all describe the returned correspondences
 TEST(SiftMatcherApi, AccessorsDescribeTheLastMatch)
 {
@@ -624,6 +591,34 @@ void expectIdentical(const Correspondences &a, const Correspondences &b)
     EXPECT_EQ(a[k].desired.x, b[k].desired.x);
     EXPECT_EQ(a[k].desired.scale, b[k].desired.scale);
   }
+}
+
+
+// features extracted once for many references give what each match() would (a memory's pairs and localization)
+TEST(SiftMatcherApi, GivenFeaturesMatchAsExtractedOnes)
+{
+  const WarpedPair pair = makePair(kImage, rotationZoom(kImage, 20.0, 0.9));
+  const vpCameraParameters cam = cameraFor(kImage);
+  SiftMatcher matcher(cam);
+  matcher.setReference(pair.reference);
+  const vpImage<unsigned char> current = toVisp(pair.current);
+  const Correspondences extracted = matcher.match(current);
+  const MatchStats byMatch = matcher.lastStats();
+  matcher.resetTracking();
+  const std::shared_ptr<const Reference> features = Reference::create(current, cam, matcher.siftOptions());
+  Correspondences given;
+  SiftMatcherInternals::matchExtracted(matcher, current,
+                                       ExtractedFeatures{features->keypoints(), features->descriptors()}, given);
+  ASSERT_GE(extracted.size(), kMinCorrespondences);
+  expectIdentical(given, extracted);
+  EXPECT_EQ(matcher.lastStats().keypoints, byMatch.keypoints);
+  EXPECT_EQ(matcher.lastStats().mutualMatches, byMatch.mutualMatches);
+  EXPECT_EQ(matcher.lastStats().inliers, byMatch.inliers);
+
+  const cv::Mat wrongWidth(static_cast<int>(features->keypoints().size()), 64, CV_32F, cv::Scalar(0));
+  EXPECT_THROW(SiftMatcherInternals::matchExtracted(matcher, current,
+                                                    ExtractedFeatures{features->keypoints(), wrongWidth}, given),
+               Exception);
 }
 
 // repeated calls reuse buffers and give identical results: a second matcher, or the same one after
