@@ -16,6 +16,7 @@ siftvs_add_library(control SOURCES
   ServoLoop.cpp
   SimulatorCameraRobot.cpp
   ViewGraph.cpp
+  VispRobot.cpp
   VispTaskController.cpp
 )
 target_link_libraries(siftvs_control PUBLIC siftvs::features visp_vs visp_robot visp_vision)

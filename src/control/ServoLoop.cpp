@@ -196,12 +196,13 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   detail::copyComponents(record.twist, v);
 
   const auto t0 = Clock::now();
-  const RobotStatus status = applyForOnePeriod(m_robot, v, m_options.period);
+  const RobotStatus status = applyForOnePeriod(m_robot, v, m_period);
   record.times.control = timings.control + msSince(t0);
   record.commanded = true;
   ++outcome.iterations;
   if (!status.ok()) {
     outcome.reason = StopReason::RobotLimit;
+    outcome.robotStop = status.stop;
     outcome.message = std::string(toString(status.stop)) + ": " + status.message;
     return true;
   }
@@ -218,10 +219,14 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
 LoopOutcome ServoLoop::run()
 {
   m_windowCount = 0;
+  m_period = m_robot.imposedPeriod().value_or(m_options.period);
+  if (!detail::isPositiveFinite(m_period)) {
+    throw Exception(Exception::Code::InvalidArgument, "ServoLoop: the robot imposes a period that is not > 0 s");
+  }
   LoopOutcome outcome;
   IterationRecord record;
   try {
-    const LoopStart start{m_options.maxIterations, m_options.period, m_controller.featureNames()};
+    const LoopStart start{m_options.maxIterations, m_period, m_controller.featureNames()};
     for (LoopListener *listener : m_listeners) {
       listener->onStart(start);
     }
@@ -230,7 +235,7 @@ LoopOutcome ServoLoop::run()
     for (;; ++k) {
       record = IterationRecord{};
       record.iteration = k;
-      record.time = k * m_options.period;
+      record.time = k * m_period;
       recordGroundTruth(record);
       if (m_options.interrupt != nullptr && m_options.interrupt->load()) {
         outcome.reason = StopReason::Interrupted;
@@ -256,7 +261,7 @@ LoopOutcome ServoLoop::run()
     // the final state: the pose after the last command (the same as the last record's when none moved it)
     IterationRecord finalState;
     finalState.iteration = moved || k == 0 ? k : k - 1;
-    finalState.time = finalState.iteration * m_options.period;
+    finalState.time = finalState.iteration * m_period;
     recordGroundTruth(finalState);
     for (LoopListener *listener : m_listeners) {
       listener->onStop(outcome, finalState);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <siftvs/EnumNames.h>
+#include <siftvs/control/Robot.h>
 
 namespace siftvs::control
 {
@@ -57,6 +58,7 @@ struct LoopOutcome
   StopReason reason = StopReason::IterationLimit; //!< why
   std::string message; //!< details: the exception's or the robot's message, or the thresholds for Settled
   int iterations = 0;  //!< twists applied
+  RobotStop robotStop = RobotStop::None; //!< with StopReason::RobotLimit, what the robot reported
 };
 
 } // namespace siftvs::control

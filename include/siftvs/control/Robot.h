@@ -6,6 +6,7 @@
 #ifndef SIFTVS_CONTROL_ROBOT_H
 #define SIFTVS_CONTROL_ROBOT_H
 
+#include <optional>
 #include <string>
 
 #include <visp3/core/vpColVector.h>
@@ -86,6 +87,12 @@ public:
 
   //! Zero velocity: the robot holds its current pose.
   virtual void stop() = 0;
+
+  /*!
+    \brief The control period this robot imposes (its controller's cycle), s; none (the default): the
+    loop's LoopOptions::period. ServoLoop passes it to every applyTwist() and times its records with it.
+  */
+  virtual std::optional<double> imposedPeriod() const { return std::nullopt; }
 };
 
 } // namespace siftvs::control

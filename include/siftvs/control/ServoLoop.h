@@ -48,7 +48,7 @@ struct SettleCriterion
 struct LoopOptions
 {
   int maxIterations = 150; //!< twists applied at most
-  double period = 0.04;    //!< control period, s: the robot holds each twist this long
+  double period = 0.04;    //!< control period, s: the robot holds each twist this long (unless it imposes its own)
   /*!
     Safety net, m/s: a faster twist (from a user's controller; the built-in ones limit themselves to
     ControllerConfig::maxLinear, 0.2 m/s) is scaled down, its direction kept.
@@ -99,7 +99,10 @@ public:
   //! The options.
   const LoopOptions &options() const { return m_options; }
 
-  //! Runs from the robot's current pose. \return why it ended.
+  /*!
+    \brief Runs from the robot's current pose, with the robot's imposed period (Robot::imposedPeriod()) or
+    LoopOptions::period. \return why it ended. \throw siftvs::Exception InvalidArgument for an imposed period ≤ 0.
+  */
   LoopOutcome run();
 
 private:
@@ -120,6 +123,7 @@ private:
   vpColVector m_twist = vpColVector(6, 0.0);                 // the applied twist
   std::array<Twist, SettleCriterion::kMaxWindow> m_window{}; // the last twists / lambda
   int m_windowCount = 0;                                     // twists seen in this run
+  double m_period = 0.04;                                    // this run's period: the robot's, or the options'
 };
 
 } // namespace siftvs::control

@@ -1,0 +1,147 @@
+/*!
+  \file VispRobot.h
+  \brief Any ViSP robot (vpRobot: Afma6, Viper, Franka, UR, Kinova, pan-tilt units, ViSP's simulators)
+  behind the Robot interface the servo loop drives.
+*/
+#ifndef SIFTVS_CONTROL_VISPROBOT_H
+#define SIFTVS_CONTROL_VISPROBOT_H
+
+#include <optional>
+
+#include <visp3/core/vpColVector.h>
+#include <visp3/robot/vpRobot.h>
+
+#include <siftvs/EnumNames.h>
+#include <siftvs/control/Robot.h>
+
+namespace siftvs::control
+{
+
+//! How a vpRobot writes the rotation of its REFERENCE_FRAME position (getPosition, setPosition).
+enum class ReferenceRotation
+{
+  Rxyz,  //!< (rx, ry, rz) Euler angles, rad: ViSP's simulators, Viper 650/850, Afma 4/6
+  ThetaU //!< θu, rad: e.g. vpRobotFranka, vpRobotUniversalRobots
+};
+
+} // namespace siftvs::control
+
+//! The names of ReferenceRotation, for options and logs.
+template <>
+struct siftvs::EnumNames<siftvs::control::ReferenceRotation>
+{
+  using E = siftvs::control::ReferenceRotation;             //!< the enum named
+  static constexpr const char *what = "reference rotation"; //!< for error messages
+  static constexpr std::array<EnumName<E>, 2> table = {{{E::Rxyz, "rxyz"}, {E::ThetaU, "thetau"}}}; //!< one name each
+};
+
+namespace siftvs::control
+{
+
+//! How VispRobot drives its vpRobot.
+struct VispRobotOptions
+{
+  /*!
+    The control period the robot imposes, s (its controller's cycle); 0: the loop's LoopOptions::period.
+    Either way, a ViSP simulator (vpRobotSimulator) gets it as its sampling time.
+  */
+  double period = 0.0;
+  /*!
+    true: applyTwist() returns no sooner than one period after the previous twist was sent, so each twist
+    is held one period of wall-clock time (a real arm; vpSimulatorViper850, which runs in a thread). false:
+    it returns at once (vpSimulatorCamera, which moves by exactly one period per command).
+  */
+  bool realTime = true;
+  /*!
+    Joint position limits, rad or m (vpRobot::ARTICULAR_FRAME), checked after every twist; both empty: the
+    robot's own when it is a vpViper (getJointMin(), getJointMax()), else none, and only a
+    vpRobotException::positionOutOfRangeError then reports a limit.
+  */
+  vpColVector jointMin;
+  vpColVector jointMax; //!< see #jointMin
+  /*!
+    A joint that one more period at its last period's rate would bring within this of a limit (or that
+    the robot froze there) counts as at the limit, rad or m (≥ 0); a joint moving away never does.
+  */
+  double jointLimitMargin = 1e-3;
+  //! How the robot writes rotations in REFERENCE_FRAME positions.
+  ReferenceRotation rotation = ReferenceRotation::Rxyz;
+};
+
+/*!
+  \brief A ViSP robot driven by camera-frame twists: vpRobot::setVelocity(CAMERA_FRAME, v), the
+  velocity-control state entered on the first twist.
+
+  Frames: w is the robot's reference frame (vpRobot::REFERENCE_FRAME, its base), c the camera
+  (vpRobot::CAMERA_FRAME: x right, y down, z forward), so the robot's eMc must be the hand-eye
+  transform of the real camera. pose() is wMc from getPosition(REFERENCE_FRAME).
+
+  Stops (applyTwist() then sends a zero twist and enters vpRobot::STATE_STOP):
+  - RobotStop::JointLimit: after a twist, a joint that the next period would take to a limit of
+    VispRobotOptions (or of the vpViper), so the arm stops short of it rather than past it; or a
+    vpRobotException::positionOutOfRangeError. (vpSimulatorViper850 throws nothing at a limit in
+    velocity control: it freezes the joint and prints a warning; this check is what sees it.)
+  - RobotStop::Fault: any other vpException or std::exception from the robot, or a bad twist.
+
+  The robot's own velocity saturation stays (vpRobot::setMaxTranslationVelocity; vpSimulatorViper850
+  scales every twist above 0.2 m/s or 0.7 rad/s down, direction kept). The robot must outlive this
+  object; VispRobot owns nothing.
+
+  \code
+  vpSimulatorViper850 viper(false);                 // no display of its own
+  viper.setConstantSamplingTimeMode(true);          // one sampling time per command
+  siftvs::control::VispRobot robot(viper);
+  siftvs::control::ServoLoop loop(observer, *controller, robot, options);
+  \endcode
+*/
+class VispRobot : public Robot
+{
+public:
+  //! \p robot behind the interface. \throw siftvs::Exception InvalidArgument for bad options.
+  explicit VispRobot(vpRobot &robot, const VispRobotOptions &options = {});
+
+  /*!
+    \brief Sends \p v_c (m/s, rad/s, camera frame) through setVelocity(CAMERA_FRAME), then, when
+    VispRobotOptions::realTime, waits until one period has passed since the previous twist.
+    \param period s; ignored for the robot's own when VispRobotOptions::period is set.
+  */
+  RobotStatus applyTwist(const vpColVector &v_c, double period) override;
+  //! wMc from getPosition(REFERENCE_FRAME), metres. \throw what the robot throws.
+  vpHomogeneousMatrix pose() const override;
+  /*!
+    \brief Position control to wMc, checked by reading the pose back: RobotStop::Unreachable when the robot
+    ends more than 0.1 mm or 0.01 deg from it, or throws positionOutOfRangeError. Through
+    setPosition(REFERENCE_FRAME); a vpViper through its inverse kinematics, refused beyond the joint limits
+    (ViSP's Viper simulator would wait forever there), then setPosition(ARTICULAR_FRAME); vpSimulatorViper850
+    at once through initialiseCameraRelativeToObject() (its position control crawls); a vpSimulatorCamera
+    through its own setPosition(wMc) (its setPosition(frame, q) does nothing).
+  */
+  RobotStatus moveTo(const vpHomogeneousMatrix &wMc) override;
+  //! Zero twist, then vpRobot::STATE_STOP; never throws.
+  void stop() override;
+  //! VispRobotOptions::period when set, else none (the loop's).
+  std::optional<double> imposedPeriod() const override;
+
+  //! The robot driven.
+  vpRobot &robot() const { return m_robot; }
+  //! The joint limits checked (empty when none).
+  const vpColVector &jointMin() const { return m_jointMin; }
+  //! See jointMin().
+  const vpColVector &jointMax() const { return m_jointMax; }
+
+private:
+  //! RobotStop::JointLimit when a joint, moving as it did since \p before, would reach a limit next period.
+  RobotStatus checkJointLimits(const vpColVector &before) const;
+  //! The joint positions, or empty when no limits are checked.
+  vpColVector joints() const;
+
+  vpRobot &m_robot;
+  VispRobotOptions m_options;
+  vpColVector m_jointMin;
+  vpColVector m_jointMax;
+  double m_lastCommandMs = -1.0; // wall-clock time of the previous twist (vpTime::measureTimeMs), ms
+};
+
+} // namespace siftvs::control
+
+#endif
