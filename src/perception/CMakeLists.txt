@@ -22,6 +22,8 @@ siftvs_add_library(perception SOURCES
   VisualMemory.cpp
   ViewLocalizer.cpp
   MemoryObserver.cpp
+  GrabberObserver.cpp
+  PlaneImageGrabber.cpp
 )
 target_include_directories(siftvs_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(siftvs_perception PUBLIC

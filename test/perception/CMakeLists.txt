@@ -39,3 +39,11 @@ siftvs_add_gtest(test_visual_memory
   SOURCES test_visual_memory.cpp
   LIBS siftvs_perception_testing opencv_imgcodecs
   PROPERTIES LABELS perception)
+siftvs_add_gtest(test_grabber_observer
+  SOURCES test_grabber_observer.cpp
+  LIBS siftvs_perception_testing
+  PROPERTIES LABELS perception)
+siftvs_add_gtest(test_visp_closed_loop
+  SOURCES test_visp_closed_loop.cpp
+  LIBS siftvs_perception_testing
+  PROPERTIES LABELS "perception;closed_loop")
