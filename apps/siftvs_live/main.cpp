@@ -1,0 +1,195 @@
+// siftvs_live: the servo on a ViSP camera or video and a ViSP robot, needing ViSP and OpenCV only.
+// Images from a video or image sequence (--video), a V4L2 camera (--v4l2) or ViSP's image simulator
+// following a simulated robot (--simulate); the reference from a file or captured from the input; the
+// robot none (a dry run: the twist it would command, logged and shown), ViSP's vpSimulatorCamera or
+// vpSimulatorViper850. A window shows the matches and features over each frame and plots the error and
+// the twist; --headless runs without it. Ctrl-C, q, Escape, a click or a closed window stop the robot first.
+// Exit status: 0 settled, or the input ended (a video's last frame), or the iteration limit of a dry run;
+// 1 any other stop (too few matches, a robot limit, an error, an interrupt); 2 bad arguments.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <visp3/core/vpImageConvert.h>
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/io/vpImageIo.h>
+
+#include <siftvs/Exception.h>
+#include <siftvs/control/ControllerFactory.h>
+#include <siftvs/control/ServoLoop.h>
+#include <siftvs/perception/GrabberObserver.h>
+#include <siftvs/perception/SiftMatcher.h>
+
+#include "AnnotatedView.h"
+#include "LiveLog.h"
+#include "LiveOptions.h"
+#include "LiveRig.h"
+#include "LiveView.h"
+#include "WindowLoss.h"
+
+namespace
+{
+
+using siftvs::Exception;
+using namespace siftvs::live;
+
+std::atomic<bool> g_interrupt{false}; // Ctrl-C, q, Escape, a click
+// Ctrl-C: the loop stops the robot at its next iteration
+extern "C" void onInterrupt(int) { g_interrupt = true; }
+
+
+// the reference from --reference, the goal's view (--simulate), or captured from the input
+vpImage<unsigned char> referenceImage(const LiveSettings &s, LiveRig &rig, LiveView &view)
+{
+  vpImage<unsigned char> reference;
+  if (!s.reference.empty()) {
+    try {
+      vpImageIo::read(reference, s.reference);
+    }
+    catch (const vpException &e) {
+      throw Exception(Exception::Code::IoError, "cannot read --reference " + s.reference + ": " + e.getStringMessage());
+    }
+    return reference;
+  }
+  if (!s.captureReference) {
+    return rig.goalView();
+  }
+  vpImage<vpRGBa> colour;
+  for (int frames = 0;; ++frames) {
+    if (g_interrupt) {
+      throw Exception(Exception::Code::InvalidArgument, "interrupted before the reference was taken");
+    }
+    if (rig.inputEnded()) {
+      throw Exception(Exception::Code::IoError, "the input ended before the reference was taken");
+    }
+    rig.grabber().acquire(colour);
+    vpImageConvert::convert(colour, reference);
+    if (s.after >= 0 && frames >= s.after) {
+      return reference;
+    }
+    const PreviewKey key = view.preview(reference, "press r to take the reference, q to quit");
+    if (key == PreviewKey::Reference) {
+      return reference;
+    }
+    if (key == PreviewKey::Quit) {
+      throw Exception(Exception::Code::InvalidArgument, "quit before the reference was taken");
+    }
+  }
+}
+
+
+// the controller of --method, --dof, --gain, --desired-depth
+std::unique_ptr<siftvs::control::TwistController> controllerOf(const LiveSettings &s)
+{
+  siftvs::control::ControllerConfig config;
+  config.dof = s.dof;
+  config.desiredDepth = s.desiredDepth;
+  if (s.gain > 0.0) {
+    config.gain = s.gain;
+  }
+  return siftvs::control::makeController(siftvs::control::configFor(siftvs::control::Method::parse(s.method), config));
+}
+
+
+// the exit status of an outcome (the header comment)
+int exitStatusOf(const siftvs::control::LoopOutcome &outcome, const LiveSettings &s, LiveRig &rig)
+{
+  using siftvs::control::StopReason;
+  if (outcome.reason == StopReason::Settled) {
+    return EXIT_SUCCESS;
+  }
+  if (outcome.reason == StopReason::PerceptionError && rig.inputEnded()) {
+    return EXIT_SUCCESS;
+  }
+  if (outcome.reason == StopReason::IterationLimit && s.robot == RobotKind::None) {
+    return EXIT_SUCCESS;
+  }
+  return EXIT_FAILURE;
+}
+
+
+// everything after the command line
+int run(const LiveSettings &s)
+{
+  LiveRig rig(s);
+  stopOnWindowLoss(rig.robot());
+  std::cout << "siftvs_live: " << rig.description() << "\n";
+
+  siftvs::perception::SiftMatcher matcher(rig.camera());
+  const AnnotatedView drawing(rig.camera(), s.desiredDepth);
+  ViewOptions viewOptions;
+  viewOptions.window = !s.headless;
+  viewOptions.record = s.record;
+  viewOptions.screenshot = s.screenshot;
+  LiveView view(drawing, viewOptions, g_interrupt);
+  matcher.setReference(referenceImage(s, rig, view));
+  siftvs::perception::GrabberObserver observer(rig.grabber(), matcher, rig.observerOptions());
+  KeepingObserver keeping(observer);
+  view.follow(keeping);
+
+  const std::unique_ptr<siftvs::control::TwistController> controller = controllerOf(s);
+  siftvs::control::LoopOptions options;
+  options.period = s.period;
+  options.maxIterations = s.maxIterations > 0 ? s.maxIterations : std::numeric_limits<int>::max() - 1;
+  options.interrupt = &g_interrupt;
+  siftvs::control::ServoLoop loop(keeping, *controller, rig.robot(), options);
+  loop.addListener(view);
+  std::unique_ptr<LiveLog> log;
+  if (!s.log.empty()) {
+    log = std::make_unique<LiveLog>(s.log, observer);
+    loop.addListener(*log);
+  }
+  if (s.robot != RobotKind::None && !s.simulate.empty()) {
+    loop.setGroundTruth([&rig] { return rig.goalMc(); }); // logged and scored only
+  }
+  const siftvs::control::LoopOutcome outcome = loop.run();
+  std::cout << "siftvs_live: " << siftvs::control::toString(outcome.reason) << " after " << outcome.iterations
+            << " iterations: " << outcome.message << "\n";
+  if (s.robot != RobotKind::None && !s.simulate.empty()) {
+    const vpHomogeneousMatrix cdMc = rig.goalMc();
+    std::cout << "siftvs_live: the simulator's truth: " << 1e3 * cdMc.getTranslationVector().frobeniusNorm()
+              << " mm and " << vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta())
+              << " deg from the goal\n";
+  }
+  return exitStatusOf(outcome, s, rig);
+}
+
+} // namespace
+
+
+int main(int argc, char **argv)
+{
+  CLI::App app{"siftvs_live: decoupled visual servoing with weighted moments of SIFT features on a ViSP camera "
+               "and robot"};
+  LiveSettings settings;
+  addOptions(app, settings);
+  try {
+    app.parse(argc, argv);
+    validate(settings);
+  }
+  catch (const CLI::ParseError &e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  catch (const Exception &e) {
+    std::cerr << "siftvs_live: " << e.getStringMessage() << "\n";
+    return 2;
+  }
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  try {
+    return run(settings);
+  }
+  catch (const Exception &e) {
+    std::cerr << "siftvs_live: " << e.getStringMessage() << "\n";
+    return e.code() == Exception::Code::InvalidArgument ? 2 : 1;
+  }
+  catch (const std::exception &e) {
+    std::cerr << "siftvs_live: " << e.what() << "\n";
+    return 1;
+  }
+}

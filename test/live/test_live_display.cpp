@@ -1,0 +1,89 @@
+// siftvs_live's window, under a virtual X server (Xvfb): the screenshot it takes from the window holds a
+// keypoint marker (a green cross) at every match an independent SiftMatcher finds on the same frame, and
+// is the same picture the headless run draws.
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <siftvs/perception/SiftMatcher.h>
+
+#include "../common/TemporaryDirectory.h"
+#include "LiveRun.h"
+
+namespace siftvs::live::test
+{
+namespace
+{
+
+constexpr double kMarkedFraction =
+    0.95; // matches with a green marker pixel within 1 px (the centroid's drawing covers a few)
+constexpr double kSamePixels = 0.999; // the window's pixels and the headless drawing's
+
+// a pure green pixel of the drawing (vpColor::green) within one pixel of (row, col)
+bool greenNear(const cv::Mat &bgr, double row, double col)
+{
+  for (int di = -1; di <= 1; ++di) {
+    for (int dj = -1; dj <= 1; ++dj) {
+      const int i = static_cast<int>(std::lround(row)) + di, j = static_cast<int>(std::lround(col)) + dj;
+      if (i >= 0 && j >= 0 && i < bgr.rows && j < bgr.cols && bgr.at<cv::Vec3b>(i, j) == cv::Vec3b(0, 255, 0)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
+{
+  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "needs xvfb-run: scripts/install-deps.sh installs it";
+  siftvs::test::TemporaryDirectory dir("live_display");
+  const std::filesystem::path d = dir.path();
+  const vpHomogeneousMatrix wMgoal;
+  PlaneImageGrabber poster(posterFacing(wMgoal), posterCamera(), kPosterRows, kPosterCols,
+                           [] { return vpHomogeneousMatrix(); });
+  vpImage<unsigned char> reference, frame;
+  poster.render(wMgoal, reference);
+  poster.render(wMgoal * displacement(20, 10, 40, 2, -2, 8), frame);
+  writePng(reference, d / "reference.png");
+  writePng(frame, d / "frame001.png");
+
+  const std::string arguments = "--video '" + (d / "frame%03d.png").string() + "' --reference '" +
+                                (d / "reference.png").string() + "' " + intrinsicsArguments() + " --robot none";
+  ASSERT_EQ(runLive(arguments + " --screenshot '" + (d / "window.png").string() + "'", d / "window.txt",
+                    "xvfb-run -a -s '-screen 0 1280x1024x24' "),
+            0)
+      << readText(d / "window.txt");
+  ASSERT_EQ(runLive(arguments + " --headless --screenshot '" + (d / "drawn.png").string() + "'", d / "drawn.txt"), 0)
+      << readText(d / "drawn.txt");
+  const cv::Mat window = cv::imread((d / "window.png").string(), cv::IMREAD_COLOR);
+  const cv::Mat drawn = cv::imread((d / "drawn.png").string(), cv::IMREAD_COLOR);
+  ASSERT_EQ(window.rows, static_cast<int>(kPosterRows));
+  ASSERT_EQ(window.cols, static_cast<int>(kPosterCols));
+  ASSERT_EQ(drawn.size(), window.size());
+
+  // the matches, found again by a matcher of our own (the first frame of a run is fully matched)
+  siftvs::perception::SiftMatcher matcher(posterCamera());
+  matcher.setReference(reference);
+  matcher.match(frame);
+  const std::vector<siftvs::perception::PixelMatch> matches = matcher.lastPixelMatches();
+  ASSERT_GT(matches.size(), 100u);
+  std::size_t marked = 0;
+  for (const auto &m : matches) {
+    marked += greenNear(window, m.current.get_i(), m.current.get_j());
+  }
+  EXPECT_GE(static_cast<double>(marked), kMarkedFraction * static_cast<double>(matches.size()))
+      << marked << " of " << matches.size() << " matches marked";
+  // and not everywhere: the raw frame is grey, so green is only where something was drawn
+  cv::Mat green;
+  cv::inRange(window, cv::Scalar(0, 255, 0), cv::Scalar(0, 255, 0), green);
+  EXPECT_LT(cv::countNonZero(green), window.rows * window.cols / 4);
+
+  cv::Mat same;
+  cv::compare(window, drawn, same, cv::CMP_EQ);
+  cv::cvtColor(same, same, cv::COLOR_BGR2GRAY);
+  EXPECT_GE(cv::countNonZero(same == 255), static_cast<int>(kSamePixels * window.rows * window.cols));
+}
+
+} // namespace
+} // namespace siftvs::live::test
