@@ -101,8 +101,9 @@ public:
   explicit VispRobot(vpRobot &robot, const VispRobotOptions &options = {});
 
   /*!
-    \brief Sends \p v_c (m/s, rad/s, camera frame) through setVelocity(CAMERA_FRAME), then, when
-    VispRobotOptions::realTime, waits until one period has passed since the previous twist.
+    \brief Sends the twist through setVelocity(CAMERA_FRAME), then, when VispRobotOptions::realTime, waits
+    until one period has passed since the previous twist.
+    \param v_c (v_x, v_y, v_z, ω_x, ω_y, ω_z) in the camera frame, m/s and rad/s (6).
     \param period s; ignored for the robot's own when VispRobotOptions::period is set.
   */
   RobotStatus applyTwist(const vpColVector &v_c, double period) override;
