@@ -1,8 +1,8 @@
 # Tests of siftvs_live: a dry run on a recorded approach (the twist's direction and size), its command-line
-# errors, and its window under Xvfb (a screenshot with the matches marked).
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-foreach(t test_live_sequence test_live_display)
-  siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs_perception_testing opencv_imgcodecs opencv_imgproc
+# errors, its window under Xvfb (a screenshot with the matches marked), and closed loops on ViSP's simulators.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+foreach(t test_live_sequence test_live_display test_live_simulate)
+  siftvs_add_gtest(${t} SOURCES ${t}.cpp LIBS siftvs_perception_testing opencv_imgcodecs opencv_imgproc opencv_videoio
     PROPERTIES LABELS live)
   target_compile_definitions(${t} PRIVATE SIFTVS_LIVE_PROGRAM="$<TARGET_FILE:siftvs_live>")
   add_dependencies(${t} siftvs_live)

@@ -1,10 +1,11 @@
 // The loop on ViSP's own simulators, as a ViSP user runs it: vpSimulatorViper850 (headless, constant
-// sampling time) through VispRobot, images of a textured plane from vpImageSimulator through
+// sampling time) and vpSimulatorCamera through VispRobot, images of a textured plane from vpImageSimulator through
 // GrabberObserver, the library's SiftMatcher, makeController and ServoLoop with their defaults. From a
 // start 40-60 mm and 5-10 deg off the goal it converges within the paper's 0.5 mm / 0.5 deg (the
 // simulator's pose scores; the loop never sees it); with joint 1's upper limit narrowed across the way
 // to the goal it stops there with RobotStop::JointLimit, the arm at rest.
 #include <gtest/gtest.h>
+#include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot/vpSimulatorViper850.h>
 
 #include <siftvs/control/ControllerFactory.h>
@@ -86,6 +87,37 @@ TEST(ViSPClosedLoop, TheViperConvergesWithinHalfAMillimetre)
   EXPECT_LT(vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta()), kConvergedRotation);
   EXPECT_TRUE(score.strictSuccess);
   EXPECT_EQ(scene.viper.getRobotState(), vpRobot::STATE_STOP); // the loop stopped it
+}
+
+TEST(ViSPClosedLoop, TheCameraSimulatorConvergesWithinHalfAMillimetre)
+{
+  vpSimulatorCamera camera;
+  control::VispRobotOptions options;
+  options.realTime = false; // it moves by exactly one period per twist
+  control::VispRobot robot(camera, options);
+  const vpHomogeneousMatrix wMgoal; // the goal at the origin, the poster 0.6 m ahead
+  PlaneImageGrabber grabber(posterFacing(wMgoal), posterCamera(), kPosterRows, kPosterCols,
+                            [&robot] { return robot.pose(); });
+  vpImage<unsigned char> reference;
+  grabber.render(wMgoal, reference);
+  SiftMatcher matcher(posterCamera());
+  matcher.setReference(reference);
+  ASSERT_TRUE(robot.moveTo(wMgoal * displacement(-50, 40, 80, -8, 12, -70)).ok());
+  GrabberObserver observer(grabber, matcher);
+  control::ControllerConfig config;
+  config.method = control::Method::parse("decoupled:full");
+  config.dof = 6;
+  config.desiredDepth = kGoalDistance;
+  const auto controller = control::makeController(config);
+  control::LoopOptions loopOptions;
+  loopOptions.maxIterations = kMaxIterations;
+  control::ServoLoop loop(observer, *controller, robot, loopOptions);
+  const control::LoopOutcome outcome = loop.run();
+  EXPECT_EQ(outcome.reason, control::StopReason::Settled) << outcome.message;
+  const vpHomogeneousMatrix cdMc = wMgoal.inverse() * robot.pose();
+  EXPECT_LT(cdMc.getTranslationVector().frobeniusNorm(), kConvergedTranslation);
+  EXPECT_LT(vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta()), kConvergedRotation);
+  EXPECT_EQ(camera.getRobotState(), vpRobot::STATE_STOP);
 }
 
 TEST(ViSPClosedLoop, AJointLimitOnTheWayStopsTheViper)
