@@ -55,6 +55,7 @@ void LiveLog::onIteration(const control::IterationRecord &r)
   const control::StageTimes &t = r.times;
   m_out << ',' << t.render << ',' << t.extract << ',' << t.match << ',' << t.verify << ',' << t.features << ','
         << t.control << '\n';
+  m_out.flush(); // a closed window ends the program at once: every row so far is on disk
 }
 
 

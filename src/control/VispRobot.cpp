@@ -72,13 +72,13 @@ VispRobot::VispRobot(vpRobot &robot, const VispRobotOptions &options) : m_robot(
   }
   m_jointMin = options.jointMin;
   m_jointMax = options.jointMax;
-  if (m_jointMin.size() == 0) {
+  if (m_jointMin.empty()) {
     if (const auto *viper = dynamic_cast<const vpViper *>(&robot)) {
-      m_jointMin = viper->getJointMin();
-      m_jointMax = viper->getJointMax();
+      m_jointMin = viper->getJointMin().toStdVector();
+      m_jointMax = viper->getJointMax().toStdVector();
     }
   }
-  for (unsigned int i = 0; i < m_jointMin.size(); ++i) {
+  for (std::size_t i = 0; i < m_jointMin.size(); ++i) {
     if (!(m_jointMin[i] < m_jointMax[i]) || !std::isfinite(m_jointMin[i]) || !std::isfinite(m_jointMax[i])) {
       throw Exception(Exception::Code::InvalidArgument,
                       "VispRobot: joint " + std::to_string(i + 1) + " needs finite limits with min < max");
@@ -91,7 +91,7 @@ VispRobot::VispRobot(vpRobot &robot, const VispRobotOptions &options) : m_robot(
 vpColVector VispRobot::joints() const
 {
   vpColVector q;
-  if (m_jointMin.size() > 0) {
+  if (!m_jointMin.empty()) {
     m_robot.getPosition(vpRobot::ARTICULAR_FRAME, q);
   }
   return q;

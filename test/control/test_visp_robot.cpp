@@ -168,9 +168,9 @@ TEST(VispRobot, RejectsBadOptions)
   o.jointLimitMargin = -1e-3;
   EXPECT_TRUE(rejects(o));
   o = {};
-  o.jointMin = vpColVector(6, -1.0);
+  o.jointMin = std::vector<double>(6, -1.0);
   EXPECT_TRUE(rejects(o)); // no jointMax
-  o.jointMax = vpColVector(6, 1.0);
+  o.jointMax = std::vector<double>(6, 1.0);
   o.jointMax[3] = -1.0;
   EXPECT_TRUE(rejects(o)); // min >= max
   o.jointMax[3] = 1.0;
@@ -264,8 +264,8 @@ TEST(VispRobot, RefusesAViperPoseBeyondItsJointLimits)
   VispRobotOptions options;
   vpColVector q;
   viper.getPosition(vpRobot::ARTICULAR_FRAME, q);
-  options.jointMin = viper.getJointMin();
-  options.jointMax = viper.getJointMax();
+  options.jointMin = viper.getJointMin().toStdVector();
+  options.jointMax = viper.getJointMax().toStdVector();
   options.jointMax[0] = q[0] + vpMath::rad(5); // joint 1 narrowed to 5 deg above where it is
   VispRobot robot(viper, options);
   vpColVector beyond = q;

@@ -129,8 +129,8 @@ TEST(ViSPClosedLoop, AJointLimitOnTheWayStopsTheViper)
   vpColVector qStart = qGoal;
   qStart[0] -= vpMath::rad(4);
   control::VispRobotOptions options;
-  options.jointMin = scene.viper.getJointMin();
-  options.jointMax = scene.viper.getJointMax();
+  options.jointMin = scene.viper.getJointMin().toStdVector();
+  options.jointMax = scene.viper.getJointMax().toStdVector();
   options.jointMax[0] = qStart[0] + vpMath::rad(1.5);
   scene.drive(options);
   const vpHomogeneousMatrix goalMstart = scene.wMgoal.inverse() * scene.viper.get_fMc(qStart);

@@ -7,6 +7,7 @@
 #define SIFTVS_CONTROL_VISPROBOT_H
 
 #include <optional>
+#include <vector>
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/robot/vpRobot.h>
@@ -57,8 +58,8 @@ struct VispRobotOptions
     robot's own when it is a vpViper (getJointMin(), getJointMax()), else none, and only a
     vpRobotException::positionOutOfRangeError then reports a limit.
   */
-  vpColVector jointMin;
-  vpColVector jointMax; //!< see #jointMin
+  std::vector<double> jointMin;
+  std::vector<double> jointMax; //!< see #jointMin
   /*!
     A joint that one more period at its last period's rate would bring within this of a limit (or that
     the robot froze there) counts as at the limit, rad or m (≥ 0); a joint moving away never does.
@@ -125,10 +126,10 @@ public:
 
   //! The robot driven.
   vpRobot &robot() const { return m_robot; }
-  //! The joint limits checked (empty when none).
-  const vpColVector &jointMin() const { return m_jointMin; }
+  //! The joint limits checked, rad or m (empty when none).
+  const std::vector<double> &jointMin() const { return m_jointMin; }
   //! See jointMin().
-  const vpColVector &jointMax() const { return m_jointMax; }
+  const std::vector<double> &jointMax() const { return m_jointMax; }
 
 private:
   //! RobotStop::JointLimit when a joint, moving as it did since \p before, would reach a limit next period.
@@ -138,8 +139,8 @@ private:
 
   vpRobot &m_robot;
   VispRobotOptions m_options;
-  vpColVector m_jointMin;
-  vpColVector m_jointMax;
+  std::vector<double> m_jointMin; // (std::vector: ViSP 3.5 copies an empty vpColVector through memcpy(NULL))
+  std::vector<double> m_jointMax;
   double m_lastCommandMs = -1.0; // wall-clock time of the previous twist (vpTime::measureTimeMs), ms
 };
 
