@@ -108,7 +108,8 @@ TEST(LiveSequence, BadCommandLinesAreRefusedWithAReason)
                     out),
             1);
   EXPECT_NE(readText(out).find("cannot open --video"), std::string::npos) << readText(out);
-  EXPECT_EQ(runLive("--v4l2 /dev/video-none --capture-reference --after 0 --headless " + intrinsicsArguments(), out), 1);
+  EXPECT_EQ(runLive("--v4l2 /dev/video-none --capture-reference --after 0 --headless " + intrinsicsArguments(), out),
+            1);
   EXPECT_NE(readText(out).find("cannot open --v4l2 /dev/video-none"), std::string::npos) << readText(out);
 }
 
