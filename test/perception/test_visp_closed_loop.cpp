@@ -27,6 +27,36 @@ constexpr double kConvergedTranslation = 0.5e-3; // m, the paper's claim
 constexpr double kConvergedRotation = 0.5;       // deg
 constexpr int kMaxIterations = 300;
 
+// the reference taken at wMgoal, the robot moved to wMgoal * goalMstart, then the loop with the defaults
+// (decoupled:full, 6 DOF); \p score from the simulator's truth
+control::LoopOutcome servoWithDefaults(PlaneImageGrabber &camera, control::Robot &robot,
+                                       const vpHomogeneousMatrix &wMgoal, const vpHomogeneousMatrix &goalMstart,
+                                       control::RunScore &score)
+{
+  vpImage<unsigned char> reference;
+  camera.render(wMgoal, reference);
+  SiftMatcher matcher(posterCamera());
+  matcher.setReference(reference);
+  const control::RobotStatus placed = robot.moveTo(wMgoal * goalMstart);
+  EXPECT_TRUE(placed.ok()) << placed.message;
+  GrabberObserver observer(camera, matcher);
+  control::ControllerConfig config;
+  config.method = control::Method::parse("decoupled:full");
+  config.dof = 6;
+  config.desiredDepth = kGoalDistance;
+  const auto controller = control::makeController(config);
+  control::LoopOptions options;
+  options.maxIterations = kMaxIterations;
+  control::ServoLoop loop(observer, *controller, robot, options);
+  control::RunScorer scorer;
+  loop.addListener(scorer);
+  loop.setGroundTruth([&] { return wMgoal.inverse() * robot.pose(); });
+  const control::LoopOutcome outcome = loop.run();
+  score = scorer.score();
+  return outcome;
+}
+
+
 // the arm, its camera on the poster placed 0.6 m ahead of the camera's pose at the arm's start (a reachable goal)
 struct ViperScene
 {
@@ -49,30 +79,10 @@ struct ViperScene
   //! The robot driven with these options from now on.
   void drive(const control::VispRobotOptions &options) { robot = std::make_unique<control::VispRobot>(viper, options); }
 
-  // the loop from wMgoal * goalMstart with the defaults (decoupled:full, 6 DOF); its truth at the end
+  // the loop from wMgoal * goalMstart with the defaults; its truth at the end
   control::LoopOutcome servoFrom(const vpHomogeneousMatrix &goalMstart, control::RunScore &score)
   {
-    vpImage<unsigned char> reference;
-    camera->render(wMgoal, reference);
-    SiftMatcher matcher(posterCamera());
-    matcher.setReference(reference);
-    const control::RobotStatus placed = robot->moveTo(wMgoal * goalMstart);
-    EXPECT_TRUE(placed.ok()) << placed.message;
-    GrabberObserver observer(*camera, matcher);
-    control::ControllerConfig config;
-    config.method = control::Method::parse("decoupled:full");
-    config.dof = 6;
-    config.desiredDepth = kGoalDistance;
-    const auto controller = control::makeController(config);
-    control::LoopOptions options;
-    options.maxIterations = kMaxIterations;
-    control::ServoLoop loop(observer, *controller, *robot, options);
-    control::RunScorer scorer;
-    loop.addListener(scorer);
-    loop.setGroundTruth([this] { return wMgoal.inverse() * robot->pose(); });
-    const control::LoopOutcome outcome = loop.run();
-    score = scorer.score();
-    return outcome;
+    return servoWithDefaults(*camera, *robot, wMgoal, goalMstart, score);
   }
 };
 
@@ -98,21 +108,9 @@ TEST(ViSPClosedLoop, TheCameraSimulatorConvergesWithinHalfAMillimetre)
   const vpHomogeneousMatrix wMgoal; // the goal at the origin, the poster 0.6 m ahead
   PlaneImageGrabber grabber(posterFacing(wMgoal), posterCamera(), kPosterRows, kPosterCols,
                             [&robot] { return robot.pose(); });
-  vpImage<unsigned char> reference;
-  grabber.render(wMgoal, reference);
-  SiftMatcher matcher(posterCamera());
-  matcher.setReference(reference);
-  ASSERT_TRUE(robot.moveTo(wMgoal * displacement(-50, 40, 80, -8, 12, -70)).ok());
-  GrabberObserver observer(grabber, matcher);
-  control::ControllerConfig config;
-  config.method = control::Method::parse("decoupled:full");
-  config.dof = 6;
-  config.desiredDepth = kGoalDistance;
-  const auto controller = control::makeController(config);
-  control::LoopOptions loopOptions;
-  loopOptions.maxIterations = kMaxIterations;
-  control::ServoLoop loop(observer, *controller, robot, loopOptions);
-  const control::LoopOutcome outcome = loop.run();
+  control::RunScore score;
+  const control::LoopOutcome outcome =
+      servoWithDefaults(grabber, robot, wMgoal, displacement(-50, 40, 80, -8, 12, -70), score);
   EXPECT_EQ(outcome.reason, control::StopReason::Settled) << outcome.message;
   const vpHomogeneousMatrix cdMc = wMgoal.inverse() * robot.pose();
   EXPECT_LT(cdMc.getTranslationVector().frobeniusNorm(), kConvergedTranslation);
