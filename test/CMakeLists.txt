@@ -1,11 +1,23 @@
 find_package(GTest 1.12 REQUIRED)
 include(GoogleTest)
 
+# One precompiled header for every test executable: GoogleTest, ViSP's core matrices, Eigen and the
+# standard headers most tests include are parsed once instead of in each of the ~100 test files.
+add_library(siftvs_test_pch OBJECT pch/test_pch.cpp)
+target_link_libraries(siftvs_test_pch PRIVATE siftvs::features GTest::gtest GTest::gmock)
+target_precompile_headers(siftvs_test_pch PRIVATE
+  <cmath> <limits> <random> <string> <vector> <iostream>
+  <gtest/gtest.h> <Eigen/Core>
+  <visp3/core/vpColVector.h> <visp3/core/vpHomogeneousMatrix.h> <visp3/core/vpMatrix.h>
+  <siftvs/Exception.h>)
+siftvs_set_warnings(siftvs_test_pch)
+
 # siftvs_add_gtest(<name> SOURCES ... LIBS ...): one test executable, its tests registered with ctest.
 function(siftvs_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} siftvs::features GTest::gtest GTest::gmock GTest::gtest_main)
+  target_precompile_headers(${name} REUSE_FROM siftvs_test_pch)
   siftvs_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
 endfunction()

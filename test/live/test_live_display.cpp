@@ -1,7 +1,9 @@
 // siftvs_live's window, under a virtual X server (Xvfb): the screenshot it takes from the window holds a
 // keypoint marker (a green cross) at every match an independent SiftMatcher finds on the same frame, and
-// is the same picture the headless run draws.
+// is the same picture the headless run draws; when the window goes (the X server killed under it), the
+// program stops the robot, says so and exits with status 1.
 #include <cstdlib>
+#include <regex>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -83,6 +85,25 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
   cv::compare(window, drawn, same, cv::CMP_EQ);
   cv::cvtColor(same, same, cv::COLOR_BGR2GRAY);
   EXPECT_GE(cv::countNonZero(same == 255), static_cast<int>(kSamePixels * window.rows * window.cols));
+}
+
+TEST(LiveDisplay, LosingTheWindowStopsTheRobotAndSaysSo)
+{
+  ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "needs xvfb-run: scripts/install-deps.sh installs it";
+  siftvs::test::TemporaryDirectory dir("live_window_loss");
+  const std::filesystem::path d = dir.path();
+  writePng(posterFacing(vpHomogeneousMatrix()).texture, d / "texture.png");
+  // the program waits in its preview for key r; the X server is killed under it after 3 s
+  const std::string script = "'" SIFTVS_LIVE_PROGRAM "' --simulate '" + (d / "texture.png").string() +
+                             "' --robot camera-sim --capture-reference > '" + (d / "out.txt").string() +
+                             "' 2>&1 & p=$!; sleep 3; pkill -f \"Xvfb $DISPLAY \"; wait $p; echo $? > '" +
+                             (d / "status.txt").string() + "'";
+  const std::string command = "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c '" +
+                              std::regex_replace(script, std::regex("'"), "'\\''") + "' > /dev/null 2>&1";
+  std::system(command.c_str());
+  EXPECT_EQ(readText(d / "status.txt"), "1\n") << readText(d / "out.txt");
+  EXPECT_NE(readText(d / "out.txt").find("the window was closed; the robot was stopped"), std::string::npos)
+      << readText(d / "out.txt");
 }
 
 } // namespace
