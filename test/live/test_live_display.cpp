@@ -3,7 +3,6 @@
 // is the same picture the headless run draws; when the window goes (the X server killed under it), the
 // program stops the robot, says so and exits with status 1.
 #include <cstdlib>
-#include <regex>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -87,6 +86,16 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
   EXPECT_GE(cv::countNonZero(same == 255), static_cast<int>(kSamePixels * window.rows * window.cols));
 }
 
+// \p text with every ' written as '\'' (for sh -c '...')
+std::string quotedForShell(const std::string &text)
+{
+  std::string out;
+  for (const char c : text) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return out;
+}
+
 TEST(LiveDisplay, LosingTheWindowStopsTheRobotAndSaysSo)
 {
   ASSERT_EQ(std::system("command -v xvfb-run > /dev/null"), 0) << "needs xvfb-run: scripts/install-deps.sh installs it";
@@ -98,8 +107,8 @@ TEST(LiveDisplay, LosingTheWindowStopsTheRobotAndSaysSo)
                              "' --robot camera-sim --capture-reference > '" + (d / "out.txt").string() +
                              "' 2>&1 & p=$!; sleep 3; pkill -f \"Xvfb $DISPLAY \"; wait $p; echo $? > '" +
                              (d / "status.txt").string() + "'";
-  const std::string command = "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c '" +
-                              std::regex_replace(script, std::regex("'"), "'\\''") + "' > /dev/null 2>&1";
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1280x1024x24' sh -c '" + quotedForShell(script) + "' > /dev/null 2>&1";
   std::system(command.c_str());
   EXPECT_EQ(readText(d / "status.txt"), "1\n") << readText(d / "out.txt");
   EXPECT_NE(readText(d / "out.txt").find("the window was closed; the robot was stopped"), std::string::npos)

@@ -3,7 +3,7 @@
 // from --start, within the paper's 0.5 mm (the program reports the simulator's truth); --record writes one
 // video frame per logged frame; the reference taken from the input (--capture-reference --after N) and the
 // camera read from ViSP's calibration XML (--intrinsics) work as their flags say.
-#include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
@@ -31,14 +31,16 @@ std::filesystem::path writeTexture(const std::filesystem::path &dir)
 // "the simulator's truth: X mm and Y deg" from the program's output
 bool truthOf(const std::string &output, double &mm, double &deg)
 {
-  std::smatch m;
-  if (!std::regex_search(output, m, std::regex("the simulator's truth: ([-0-9.e]+) mm and ([-0-9.e]+) deg"))) {
+  const std::string key = "the simulator's truth: ";
+  const std::size_t at = output.find(key);
+  if (at == std::string::npos) {
     return false;
   }
-  mm = std::stod(m[1]);
-  deg = std::stod(m[2]);
-  return true;
+  std::istringstream in(output.substr(at + key.size()));
+  std::string mmWord, andWord;
+  return static_cast<bool>(in >> mm >> mmWord >> andWord >> deg) && mmWord == "mm" && andWord == "and";
 }
+
 
 class LiveSimulate : public ::testing::TestWithParam<const char *>
 {};
