@@ -6,7 +6,6 @@
 #include <visp3/core/vpImageDraw.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
-#include <siftvs/FeatureWeightedCentroid.h>
 #include <siftvs/PlaneDepth.h>
 
 namespace siftvs::live
@@ -73,7 +72,7 @@ void AnnotatedView::draw(const vpImage<unsigned char> &frame, const std::vector<
   }
   if (correspondences.size() >= 3) {
     try {
-      FeatureWeightedCentroid current, desired;
+      FeatureWeightedCentroid &current = m_current, &desired = m_desired;
       current.buildFrom(correspondences, PlaneDepth::constant(m_desiredDepth), desired);
       double size = 0.0, angle = 0.0;
       meanSizeAndAngle(correspondences, false, size, angle);

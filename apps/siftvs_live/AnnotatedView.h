@@ -13,6 +13,7 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
 
+#include <siftvs/FeatureWeightedCentroid.h>
 #include <siftvs/SiftPoint.h>
 #include <siftvs/perception/SiftMatcher.h>
 
@@ -52,6 +53,9 @@ private:
   vpCameraParameters m_cam;
   double m_desiredDepth;
   vpFont m_font;
+  // the centroid of each side, rebuilt every frame in the same storage
+  mutable FeatureWeightedCentroid m_current;
+  mutable FeatureWeightedCentroid m_desired;
 };
 
 } // namespace siftvs::live

@@ -97,13 +97,14 @@ std::unique_ptr<siftvs::control::TwistController> controllerOf(const LiveSetting
 
 
 // the exit status of an outcome (the header comment)
-int exitStatusOf(const siftvs::control::LoopOutcome &outcome, const LiveSettings &s, LiveRig &rig)
+int exitStatusOf(const siftvs::control::LoopOutcome &outcome, const LiveSettings &s,
+                 const siftvs::perception::GrabberObserver &observer)
 {
   using siftvs::control::StopReason;
   if (outcome.reason == StopReason::Settled) {
     return EXIT_SUCCESS;
   }
-  if (outcome.reason == StopReason::PerceptionError && rig.inputEnded()) {
+  if (outcome.reason == StopReason::PerceptionError && observer.ended()) { // no frame left, not a failed one
     return EXIT_SUCCESS;
   }
   if (outcome.reason == StopReason::IterationLimit && s.robot == RobotKind::None) {
@@ -156,7 +157,7 @@ int run(const LiveSettings &s)
               << " mm and " << vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta())
               << " deg from the goal\n";
   }
-  return exitStatusOf(outcome, s, rig);
+  return exitStatusOf(outcome, s, observer);
 }
 
 } // namespace

@@ -18,6 +18,9 @@
 namespace siftvs::control
 {
 
+//! The rows of a pose-based controller's error(): translation (m), then theta u (rad).
+std::vector<std::string> poseErrorNames();
+
 /*!
   \brief \f$ \mathbf v = \lambda\,{}^{c}\mathbf t_{c^*} \f$, \f$ \boldsymbol\omega = -\lambda\,\theta\mathbf u({}^{c^*}\mathbf R_c) \f$
   (current camera frame, m/s, rad/s), scaled down, direction kept, so that neither speed exceeds its limit.
@@ -25,9 +28,6 @@ namespace siftvs::control
   \param[out] twist the twist (6). \param[out] error \f$ ({}^{c^*}\mathbf t_c, \theta\mathbf u({}^{c^*}\mathbf R_c)) \f$ (m, rad).
   \return false when the twist is not finite (nothing is then to be sent).
 */
-//! The rows of a pose-based controller's error(): translation (m), then theta u (rad).
-std::vector<std::string> poseErrorNames();
-
 bool poseTwist(const vpRotationMatrix &cRd, const vpTranslationVector &ctd, double metres, double gain,
                double maxLinear, double maxAngular, vpColVector &twist, vpColVector &error);
 

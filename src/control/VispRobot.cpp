@@ -88,20 +88,19 @@ VispRobot::VispRobot(vpRobot &robot, const VispRobotOptions &options) : m_robot(
 
 
 // the joints, read only when limits are checked
-vpColVector VispRobot::joints() const
+void VispRobot::readJoints(vpColVector &q) const
 {
-  vpColVector q;
   if (!m_jointMin.empty()) {
     m_robot.getPosition(vpRobot::ARTICULAR_FRAME, q);
   }
-  return q;
 }
 
 
 // a joint that one more period at its last rate would take to a limit, or that the robot froze at one
-RobotStatus VispRobot::checkJointLimits(const vpColVector &before) const
+RobotStatus VispRobot::checkJointLimits()
 {
-  const vpColVector q = joints();
+  readJoints(m_q);
+  const vpColVector &q = m_q, &before = m_qBefore;
   if (q.size() != m_jointMin.size() || before.size() != q.size()) {
     return q.size() == m_jointMin.size()
                ? RobotStatus{}
@@ -140,7 +139,7 @@ RobotStatus VispRobot::applyTwist(const vpColVector &v_c, double period)
   }
   RobotStatus status;
   try {
-    const vpColVector before = joints();
+    readJoints(m_qBefore);
     if (auto *simulator = dynamic_cast<vpRobotSimulator *>(&m_robot)) {
       simulator->setSamplingTime(T);
     }
@@ -154,7 +153,7 @@ RobotStatus VispRobot::applyTwist(const vpColVector &v_c, double period)
       vpTime::wait(start, 1e3 * T);
     }
     m_lastCommandMs = vpTime::measureTimeMs();
-    status = checkJointLimits(before);
+    status = checkJointLimits();
   }
   catch (const std::exception &e) {
     status = statusOf(e);
@@ -169,7 +168,7 @@ RobotStatus VispRobot::applyTwist(const vpColVector &v_c, double period)
 // wMc as the robot reports it
 vpHomogeneousMatrix VispRobot::pose() const
 {
-  vpColVector p;
+  vpColVector &p = m_position;
   m_robot.getPosition(vpRobot::REFERENCE_FRAME, p);
   if (p.size() != 6) {
     throw Exception(Exception::Code::InvalidValue, "VispRobot: the robot's REFERENCE_FRAME position is not a 6-vector");

@@ -48,7 +48,6 @@ GrabberObserver::GrabberObserver(vpFrameGrabber &grabber, SiftMatcher &matcher, 
 // one frame, grey; the grabber's errors as IoError
 void GrabberObserver::acquire()
 {
-  const std::string frame = "frame " + std::to_string(m_frames + 1);
   if (m_options.ended && m_options.ended()) {
     m_ended = true;
     throw Exception(Exception::Code::IoError,
@@ -64,10 +63,12 @@ void GrabberObserver::acquire()
     }
   }
   catch (const std::exception &e) {
-    throw Exception(Exception::Code::IoError, "GrabberObserver: the grabber failed at " + frame + ": " + e.what());
+    throw Exception(Exception::Code::IoError,
+                    "GrabberObserver: the grabber failed at frame " + std::to_string(m_frames + 1) + ": " + e.what());
   }
   if (m_gray.getSize() == 0) {
-    throw Exception(Exception::Code::IoError, "GrabberObserver: the grabber returned an empty image at " + frame);
+    throw Exception(Exception::Code::IoError,
+                    "GrabberObserver: the grabber returned an empty image at frame " + std::to_string(m_frames + 1));
   }
   ++m_frames;
 }

@@ -75,7 +75,8 @@ void PlaneImageGrabber::render(const vpHomogeneousMatrix &wMc, vpImage<unsigned 
   I = 0;
   const vpHomogeneousMatrix cMw = wMc.inverse();
   for (const vpColVector &wX : m_wCorners) {
-    if ((cMw * wX)[2] < kNearPlane) {
+    const double Z = cMw[2][0] * wX[0] + cMw[2][1] * wX[1] + cMw[2][2] * wX[2] + cMw[2][3]; // depth in c
+    if (Z < kNearPlane) {
       return; // vpImageSimulator crashes on a corner behind the camera: the plane is not drawn
     }
   }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,13 +90,16 @@ class RecordingRobot : public Robot
 {
 public:
   std::vector<vpColVector> applied;
+  std::vector<double> periods;
   int stops = 0;
   int refuseAt = -1;
+  std::optional<double> imposed;
   vpHomogeneousMatrix wMc;
 
   RobotStatus applyTwist(const vpColVector &v, double period) override
   {
     applied.push_back(v);
+    periods.push_back(period);
     if (static_cast<int>(applied.size()) - 1 == refuseAt) {
       return {RobotStop::JointLimit, "J3 at its limit"};
     }
@@ -109,6 +113,7 @@ public:
     return {};
   }
   void stop() override { ++stops; }
+  std::optional<double> imposedPeriod() const override { return imposed; }
 };
 
 
@@ -305,7 +310,40 @@ TEST(ServoLoop, RobotLimitEndsTheRun)
   EXPECT_NE(o.message.find("joint limit"), std::string::npos) << o.message;
   EXPECT_NE(o.message.find("J3"), std::string::npos) << o.message;
   EXPECT_EQ(o.iterations, 4);
+  EXPECT_EQ(o.robotStop, RobotStop::JointLimit);
   EXPECT_EQ(p.robot.stops, 1);
+}
+
+TEST(ServoLoop, ARobotsImposedPeriodReplacesTheOptions)
+{
+  Parts p;
+  p.robot.imposed = 0.1;
+  LoopOptions options;
+  options.period = 0.04;
+  options.maxIterations = 4;
+  options.settle.iterations = 0; // never settles: four iterations
+  const LoopOutcome o = runLoop(p, options);
+  EXPECT_EQ(o.robotStop, RobotStop::None);
+  EXPECT_EQ(p.recorder.start.period, 0.1);
+  ASSERT_EQ(p.robot.periods.size(), 4u);
+  for (const double period : p.robot.periods) {
+    EXPECT_EQ(period, 0.1);
+  }
+  ASSERT_EQ(p.recorder.records.size(), 4u);
+  EXPECT_DOUBLE_EQ(p.recorder.records[3].time, 0.3);
+  EXPECT_DOUBLE_EQ(p.recorder.finalState.time, 0.4); // the pose after the fourth twist
+
+  p.robot.imposed = 0.0; // a robot that imposes nonsense: refused before anything moves
+  p.robot.applied.clear();
+  ServoLoop loop(p.observer, p.controller, p.robot, options);
+  try {
+    loop.run();
+    ADD_FAILURE() << "an imposed period of 0 s ran";
+  }
+  catch (const Exception &e) {
+    EXPECT_EQ(e.code(), Exception::Code::InvalidArgument);
+  }
+  EXPECT_TRUE(p.robot.applied.empty());
 }
 
 TEST(ServoLoop, IterationLimitAndNoSettling)

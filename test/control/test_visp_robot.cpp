@@ -13,6 +13,7 @@
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot/vpSimulatorViper850.h>
 
+#include "../common/TwistVector.h"
 #include <siftvs/Exception.h>
 #include <siftvs/control/VispRobot.h>
 
@@ -37,17 +38,7 @@ double poseDistance(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b)
   return d;
 }
 
-vpColVector twist(double vx, double vy, double vz, double wx, double wy, double wz)
-{
-  vpColVector v(6);
-  v[0] = vx;
-  v[1] = vy;
-  v[2] = vz;
-  v[3] = wx;
-  v[4] = wy;
-  v[5] = wz;
-  return v;
-}
+using siftvs::test::twist;
 
 // a vpRobot whose every command throws what it is given
 class ThrowingRobot : public vpRobot

@@ -19,7 +19,7 @@ namespace
 
 constexpr double kMarkedFraction =
     0.95; // matches with a green marker pixel within 1 px (the centroid's drawing covers a few)
-constexpr double kSamePixels = 0.999; // the window's pixels and the headless drawing's
+constexpr double kSamePixels = 1.0; // the window's pixels and the headless drawing's: all the same
 
 // a pure green pixel of the drawing (vpColor::green) within one pixel of (row, col)
 bool greenNear(const cv::Mat &bgr, double row, double col)
@@ -73,6 +73,7 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
   for (const auto &m : matches) {
     marked += greenNear(window, m.current.get_i(), m.current.get_j());
   }
+  RecordProperty("marked", std::to_string(marked) + " of " + std::to_string(matches.size()));
   EXPECT_GE(static_cast<double>(marked), kMarkedFraction * static_cast<double>(matches.size()))
       << marked << " of " << matches.size() << " matches marked";
   // and not everywhere: the raw frame is grey, so green is only where something was drawn
@@ -83,6 +84,8 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
   cv::Mat same;
   cv::compare(window, drawn, same, cv::CMP_EQ);
   cv::cvtColor(same, same, cv::COLOR_BGR2GRAY);
+  RecordProperty("same_pixels",
+                 std::to_string(cv::countNonZero(same == 255)) + " of " + std::to_string(window.rows * window.cols));
   EXPECT_GE(cv::countNonZero(same == 255), static_cast<int>(kSamePixels * window.rows * window.cols));
 }
 

@@ -108,6 +108,17 @@ TEST(LiveSequence, BadCommandLinesAreRefusedWithAReason)
                     out),
             1);
   EXPECT_NE(readText(out).find("cannot open --video"), std::string::npos) << readText(out);
+  // a reference of another size than the camera's images: the first frame stops the run, and says why
+  vpImage<unsigned char> small;
+  vpImageConvert::convert(siftvs::perception::test::makeTexture(cv::Size(320, 240), 5), small);
+  writePng(small, dir.path() / "small.png");
+  writePng(vpImage<unsigned char>(480, 640, 128), dir.path() / "frame001.png");
+  EXPECT_EQ(runLive("--video '" + (dir.path() / "frame%03d.png").string() + "' --reference '" +
+                        (dir.path() / "small.png").string() + "' --headless " + intrinsicsArguments(),
+                    out),
+            1);
+  EXPECT_NE(readText(out).find("perception error"), std::string::npos) << readText(out);
+  EXPECT_NE(readText(out).find("640x480 but the reference is 320x240"), std::string::npos) << readText(out);
   EXPECT_EQ(runLive("--v4l2 /dev/video-none --capture-reference --after 0 --headless " + intrinsicsArguments(), out),
             1);
   EXPECT_NE(readText(out).find("cannot open --v4l2 /dev/video-none"), std::string::npos) << readText(out);

@@ -1,7 +1,9 @@
 // GrabberObserver: one frame per observe() from any vpFrameGrabber, matched against the reference; the
 // grabber's failures, an empty frame and the end of the input as IoError naming the frame; grey and colour
 // grabbers alike. PlaneImageGrabber: ViSP's image simulator as a grabber that follows a pose.
+#include <climits>
 #include <stdexcept>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -105,7 +107,7 @@ TEST_F(GrabberObserverTest, MatchesEachFrameOfTheGrabber)
   EXPECT_GT(observer.lastStats().times.extract, 0.0);
   EXPECT_EQ(observer.frames(), 1u);
   EXPECT_EQ(observer.lastImage().getWidth(), kPosterCols);
-  // the image moved right-handed about the optical axis: the current keypoints turned +5 deg from the reference
+  // the camera rolled +5 deg about its optical axis: the keypoints turned -5 deg from the reference's
   double turn = 0.0;
   for (const Correspondence &k : c) {
     turn += std::remainder(k.current.angle - k.desired.angle, 2 * M_PI);
@@ -184,29 +186,73 @@ TEST_F(GrabberObserverTest, NeedsAReference)
   EXPECT_EQ(codeOf([&] { GrabberObserver observer(poster, none); }), Exception::Code::NotInitialized);
 }
 
-TEST(PlaneImageGrabber, ShowsThePlaneFrontoParallelFromTheGoal)
+// the columns and rows of the non-black pixels' bounding box
+struct Box
 {
-  const TexturedPlane plane = posterFacing(vpHomogeneousMatrix());
-  PlaneImageGrabber grabber(plane, posterCamera(), kPosterRows, kPosterCols, [] { return vpHomogeneousMatrix(); });
-  vpImage<unsigned char> I;
-  grabber.acquire(I);
-  ASSERT_EQ(I.getRows(), kPosterRows);
-  ASSERT_EQ(I.getCols(), kPosterCols);
-  // 0.8 m at 0.6 m fills 670 px: the whole image is poster, no black background at the corners
-  EXPECT_GT(I[0][0] + I[0][kPosterCols - 1] + I[kPosterRows - 1][0], 0);
-  // the image centre is the texture's centre, within a pixel of texture (800 px over 670 image px)
-  const int centre = I[239][319];
-  int best = 255;
-  for (int di = -1; di <= 1; ++di) {
-    for (int dj = -1; dj <= 1; ++dj) {
-      best = std::min(best, std::abs(centre - static_cast<int>(plane.texture[299 + di][399 + dj])));
+  int left = INT_MAX, right = -1, top = INT_MAX, bottom = -1;
+};
+Box litBox(const vpImage<unsigned char> &I)
+{
+  Box b;
+  for (int i = 0; i < static_cast<int>(I.getRows()); ++i) {
+    for (int j = 0; j < static_cast<int>(I.getCols()); ++j) {
+      if (I[i][j] > 0) {
+        b.left = std::min(b.left, j);
+        b.right = std::max(b.right, j);
+        b.top = std::min(b.top, i);
+        b.bottom = std::max(b.bottom, i);
+      }
     }
   }
-  EXPECT_LE(best, 24);
-  // from behind the plane: nothing is drawn
+  return b;
+}
+
+// the plane's corners land where the pinhole puts them: u = u0 + px X/Z, v = v0 + py Y/Z (x right, y down)
+TEST(PlaneImageGrabber, PutsThePlanesCornersWhereThePinholeProjectsThem)
+{
+  TexturedPlane plane = posterFacing(vpHomogeneousMatrix());
+  plane.texture = 200;                 // lit everywhere, so the lit box is the plane
+  constexpr double kPixelTol = 1.0;    // px: the box's edges are whole pixels
+  constexpr double kFarEdgeLoss = 2.5; // px, measured: 1.9 and 1.1 (right, bottom) at 0.42 image px per texel
+  const double Z = 2 * kGoalDistance, px = 502.3; // the camera 0.6 m behind the goal: the plane 1.2 m ahead
+  for (const auto &[sx, sy] : {std::pair{0.0, 0.0}, std::pair{0.1, 0.0}, std::pair{0.0, -0.05}}) { // m, camera moved
+    PlaneImageGrabber grabber(plane, posterCamera(), kPosterRows, kPosterCols, [sx = sx, sy = sy, Z] {
+      return vpHomogeneousMatrix(sx, sy, kGoalDistance - Z, 0, 0, 0);
+    });
+    vpImage<unsigned char> I;
+    grabber.acquire(I);
+    const Box box = litBox(I);
+    const double left = 319.5 + px * (-0.4 - sx) / Z, right = 319.5 + px * (0.4 - sx) / Z;
+    const double top = 239.5 + px * (-0.3 - sy) / Z, bottom = 239.5 + px * (0.3 - sy) / Z;
+    EXPECT_NEAR(box.left, left, kPixelTol) << "shift " << sx << ", " << sy;
+    EXPECT_NEAR(box.top, top, kPixelTol) << "shift " << sx << ", " << sy;
+    // vpImageSimulator's bilinear lookup needs the texel after, so its last column and row draw nothing:
+    // the right and bottom edges end up to kFarEdgeLoss short, never beyond the projection
+    EXPECT_LE(box.right, right + kPixelTol) << "shift " << sx << ", " << sy;
+    EXPECT_GE(box.right, right - kFarEdgeLoss) << "shift " << sx << ", " << sy;
+    EXPECT_LE(box.bottom, bottom + kPixelTol) << "shift " << sx << ", " << sy;
+    EXPECT_GE(box.bottom, bottom - kFarEdgeLoss) << "shift " << sx << ", " << sy;
+  }
+}
+
+TEST(PlaneImageGrabber, DrawsNothingFromBehindThePlaneOrWithItBehindTheCamera)
+{
+  const TexturedPlane plane = posterFacing(vpHomogeneousMatrix());
+  vpImage<unsigned char> I;
+  // from beyond the plane, looking back at its back
   PlaneImageGrabber behind(plane, posterCamera(), kPosterRows, kPosterCols,
                            [] { return vpHomogeneousMatrix(0, 0, 1.2, 0, M_PI, 0); });
   behind.acquire(I);
+  EXPECT_EQ(I.getMaxValue(), 0);
+  // looking away from it (vpImageSimulator would crash on these corners)
+  PlaneImageGrabber away(plane, posterCamera(), kPosterRows, kPosterCols,
+                         [] { return vpHomogeneousMatrix(0, 0, 0, M_PI, 0, 0); });
+  away.acquire(I);
+  EXPECT_EQ(I.getMaxValue(), 0);
+  // the camera in the plane's middle, half of it behind: not drawn either
+  PlaneImageGrabber straddling(plane, posterCamera(), kPosterRows, kPosterCols,
+                               [] { return vpHomogeneousMatrix(0, 0, kGoalDistance, M_PI / 2, 0, 0); });
+  straddling.acquire(I);
   EXPECT_EQ(I.getMaxValue(), 0);
 }
 

@@ -13,6 +13,7 @@
 #include "PoseCompare.h"
 #include <visp3/core/vpExponentialMap.h>
 
+#include "../common/TwistVector.h"
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -33,18 +34,7 @@ constexpr double kIkTolerance = 1e-6; // m and rad
 using siftvs::sim::KatanaArm;
 using siftvs::sim::Model;
 
-// A twist from its six components.
-vpColVector twist(double vx, double vy, double vz, double wx, double wy, double wz)
-{
-  vpColVector v(6);
-  v[0] = vx;
-  v[1] = vy;
-  v[2] = vz;
-  v[3] = wx;
-  v[4] = wy;
-  v[5] = wz;
-  return v;
-}
+using siftvs::test::twist;
 
 using siftvs::sim::test::maxDiff;
 

@@ -15,6 +15,7 @@
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpVelocityTwistMatrix.h>
 
+#include "../common/TwistVector.h"
 #include "PoseCompare.h"
 
 namespace
@@ -29,18 +30,7 @@ using siftvs::sim::KatanaRobot;
 using siftvs::sim::Model;
 using siftvs::sim::test::maxDiff;
 
-// A twist from its six components (m/s, rad/s).
-vpColVector twist(double vx, double vy, double vz, double wx, double wy, double wz)
-{
-  vpColVector v(6);
-  v[0] = vx;
-  v[1] = vy;
-  v[2] = vz;
-  v[3] = wx;
-  v[4] = wy;
-  v[5] = wz;
-  return v;
-}
+using siftvs::test::twist;
 
 // The camera twist that took the camera from wMc0 to wMc1 in one period (camera frame of wMc0).
 vpColVector achieved(const vpHomogeneousMatrix &wMc0, const vpHomogeneousMatrix &wMc1)

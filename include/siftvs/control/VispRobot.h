@@ -48,9 +48,10 @@ struct VispRobotOptions
   */
   double period = 0.0;
   /*!
-    true: applyTwist() returns no sooner than one period after the previous twist was sent, so each twist
-    is held one period of wall-clock time (a real arm; vpSimulatorViper850, which runs in a thread). false:
-    it returns at once (vpSimulatorCamera, which moves by exactly one period per command).
+    true: applyTwist() returns no sooner than one period after the previous applyTwist() returned (the
+    first, one period after it sent its twist), so the loop runs at one twist per period of wall-clock
+    time and each is held about that long (a real arm; vpSimulatorViper850, which runs in a thread).
+    false: it returns at once (vpSimulatorCamera, which moves by exactly one period per command).
   */
   bool realTime = true;
   /*!
@@ -103,7 +104,7 @@ public:
 
   /*!
     \brief Sends the twist through setVelocity(CAMERA_FRAME), then, when VispRobotOptions::realTime, waits
-    until one period has passed since the previous twist.
+    until one period has passed since the previous call returned.
     \param v_c (v_x, v_y, v_z, ω_x, ω_y, ω_z) in the camera frame, m/s and rad/s (6).
     \param period s; ignored for the robot's own when VispRobotOptions::period is set.
   */
@@ -132,16 +133,18 @@ public:
   const std::vector<double> &jointMax() const { return m_jointMax; }
 
 private:
-  //! RobotStop::JointLimit when a joint, moving as it did since \p before, would reach a limit next period.
-  RobotStatus checkJointLimits(const vpColVector &before) const;
-  //! The joint positions, or empty when no limits are checked.
-  vpColVector joints() const;
+  //! RobotStop::JointLimit when a joint, moving as it did since m_qBefore, would reach a limit next period.
+  RobotStatus checkJointLimits();
+  //! Reads the joint positions into \p q (left empty when no limits are checked).
+  void readJoints(vpColVector &q) const;
 
   vpRobot &m_robot;
   VispRobotOptions m_options;
   std::vector<double> m_jointMin; // (std::vector: ViSP 3.5 copies an empty vpColVector through memcpy(NULL))
   std::vector<double> m_jointMax;
-  double m_lastCommandMs = -1.0; // wall-clock time of the previous twist (vpTime::measureTimeMs), ms
+  double m_lastCommandMs = -1.0;  // wall-clock time the previous applyTwist() returned (vpTime::measureTimeMs), ms
+  vpColVector m_qBefore, m_q;     // joints before and after a twist (reused: no allocation per period)
+  mutable vpColVector m_position; // pose()'s REFERENCE_FRAME position (reused)
 };
 
 } // namespace siftvs::control
