@@ -1,6 +1,6 @@
 /*!
   \file VispRobot.h
-  \brief Any ViSP robot (vpRobot: Afma6, Viper, Franka, UR, Kinova, pan-tilt units, ViSP's simulators)
+  \brief Any ViSP robot (vpRobot: Afma6, Viper, Franka, Kinova, pan-tilt units, ViSP's simulators)
   behind the Robot interface the servo loop drives.
 */
 #ifndef SIFTVS_CONTROL_VISPROBOT_H
@@ -22,7 +22,7 @@ namespace siftvs::control
 enum class ReferenceRotation
 {
   Rxyz,  //!< (rx, ry, rz) Euler angles, rad: ViSP's simulators, Viper 650/850, Afma 4/6
-  ThetaU //!< θu, rad: e.g. vpRobotFranka, vpRobotUniversalRobots
+  ThetaU //!< θu, rad: e.g. vpRobotFranka
 };
 
 } // namespace siftvs::control
