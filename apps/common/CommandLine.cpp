@@ -35,7 +35,7 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config)
                  "centroid), scale (the paper's mean SIFT scale) or log-scale (mean log scale)")
       ->transform(choices<ScaleMode>());
   app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));
-  app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period)")
+  app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period; photometric runs ViSP's 30)")
       ->check(CLI::PositiveNumber);
   app.add_option("--feature-gains", config.featureGains,
                  "relative gain of each feature row, e.g. \"1 1 0.33 1\" for a slower depth (the paper's K)")

@@ -88,6 +88,11 @@ void validate(const BenchmarkConfig &c)
   else if (!c.keyViews.empty() && !std::filesystem::is_directory(c.keyViews)) {
     reject("--key-views: '" + c.keyViews + "' is neither rings:E1,E2,...:N nor a directory holding a saved memory");
   }
+  for (const control::Method &m : c.methods) {
+    if (m.servoesOnImage() && (c.observer == ObserverKind::Ideal || !c.keyViews.empty())) {
+      reject(m.name() + " servoes on the rendered image: it takes neither --observer ideal nor --key-views");
+    }
+  }
   if (!c.keyViews.empty() && c.observer == ObserverKind::Ideal) {
     reject("--key-views servoes through rendered key views: it needs the rendered observer");
   }

@@ -111,7 +111,7 @@ void addBenchmarkOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flag
 {
   app.add_option("--methods", flags.methods,
                  "comma-separated: decoupled:full, decoupled:one-to-one, coupled:full, coupled:one-to-one, points, "
-                 "moments");
+                 "moments, photometric");
   app.add_option("--observer", c.observer, "rendered (SIFT on MuJoCo images) | ideal (exact keypoints)")
       ->transform(siftvs::apps::choices<siftvs::benchmark::ObserverKind>());
   app.add_option("--ideal-keypoints", c.idealKeypoints, "keypoints of the ideal observer's scene")

@@ -42,7 +42,11 @@ control::RunScore runServo(const RunConfig &config)
   std::filesystem::create_directories(config.outDirectory);
   experiments::SimulatedServo servo(config.servo);
   sim::requireServoableDof(servo.scene().robotKind(), config.controller.dof);
-  const std::unique_ptr<control::TwistController> controller = servo.makeController(config.controller);
+  control::ControllerConfig controllerConfig = config.controller; // a baseline given SIFT-moment settings is refused
+  if (controllerConfig.method.servoesOnImage()) {
+    controllerConfig.gain = control::configFor(controllerConfig.method, controllerConfig).gain; // ViSP's lambda
+  }
+  const std::unique_ptr<control::TwistController> controller = servo.makeController(controllerConfig);
   std::string why;
   if (!servo.moveToStart(config.initial, &why)) {
     throw Exception(Exception::Code::InvalidArgument, "the start pose: " + why + "; choose a smaller --initial");

@@ -22,7 +22,8 @@ using siftvs::servo::RunConfig;
 void addRunOptions(CLI::App &app, RunConfig &config, std::string &method, std::string &initial, bool &noPlots)
 {
   app.add_option("--method", method,
-                 "decoupled:full | decoupled:one-to-one | coupled:full | coupled:one-to-one | points | moments");
+                 "decoupled:full | decoupled:one-to-one | coupled:full | coupled:one-to-one | points | moments | "
+                 "photometric");
   app.add_option("--initial", initial,
                  "start displacement from the reference pose: \"dx dy dz rx ry rz\", mm and deg, in the "
                  "reference camera frame, rotation Rx Ry Rz (as siftvs_render --pose)")
@@ -39,7 +40,7 @@ void addRunOptions(CLI::App &app, RunConfig &config, std::string &method, std::s
 // --scheme and --controller, kept for the paper's scripts: the same as --method scheme:controller
 void addLegacyMethodOptions(CLI::App &app, std::string &scheme, std::string &controller)
 {
-  app.add_option("--scheme", scheme, "decoupled | coupled | points | moments (or use --method)")
+  app.add_option("--scheme", scheme, "decoupled | coupled | points | moments | photometric (or use --method)")
       ->check(CLI::IsMember(siftvs::namesOf<siftvs::control::FeatureScheme>()));
   app.add_option("--controller", controller, "full (whole L) | one-to-one (diagonal of L)")
       ->check(CLI::IsMember({"full", "one-to-one"}));
@@ -57,7 +58,7 @@ siftvs::control::Method methodOf(const std::string &method, const std::string &s
     return siftvs::control::Method::parse(method);
   }
   const std::string s = scheme.empty() ? "decoupled" : scheme;
-  const bool baseline = s == "points" || s == "moments";
+  const bool baseline = s == "points" || s == "moments" || s == "photometric";
   if (baseline && controller == "one-to-one") {
     throw siftvs::Exception(siftvs::Exception::Code::InvalidArgument,
                             "--controller one-to-one applies to the SIFT-moment schemes (decoupled, coupled) only");

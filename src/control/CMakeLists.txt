@@ -1,5 +1,5 @@
-# siftvs::control: the controllers (the paper's schemes through MomentServo, ViSP's point IBVS and
-# image moments), the robot and observer interfaces, the one servo loop and its scoring. ViSP and
+# siftvs::control: the controllers (the paper's schemes through MomentServo, ViSP's point IBVS,
+# image moments and photometric servoing), the robot and observer interfaces, the one servo loop and its scoring. ViSP and
 # Eigen only: no MuJoCo, no OpenCV (ViSP's vision module for the homography of a route's legs).
 siftvs_add_library(control SOURCES
   ControllerFactory.cpp
@@ -7,6 +7,7 @@ siftvs_add_library(control SOURCES
   ImageMomentsController.cpp
   LoopOutcome.cpp
   MomentController.cpp
+  PhotometricController.cpp
   PlaneHomographyController.cpp
   PointIbvsController.cpp
   PoseTwist.cpp

@@ -8,6 +8,7 @@
 
 #include "ImageMomentsController.h"
 #include "MomentController.h"
+#include "PhotometricController.h"
 #include "PointIbvsController.h"
 
 #include "Numeric.h"
@@ -72,7 +73,8 @@ Method Method::parse(const std::string &name)
   }
   throw Exception(Exception::Code::InvalidArgument,
                   "unknown method '" + name +
-                      "' (decoupled:full, decoupled:one-to-one, coupled:full, coupled:one-to-one, points, moments)");
+                      "' (decoupled:full, decoupled:one-to-one, coupled:full, coupled:one-to-one, points, moments, "
+                      "photometric)");
 }
 
 
@@ -95,8 +97,9 @@ std::vector<Method> Method::parseList(const std::string &names)
 // every method
 std::vector<Method> Method::all()
 {
-  return {{FeatureScheme::Decoupled, false}, {FeatureScheme::Decoupled, true}, {FeatureScheme::Coupled, false},
-          {FeatureScheme::Coupled, true},    {FeatureScheme::Points, false},   {FeatureScheme::Moments, false}};
+  return {{FeatureScheme::Decoupled, false},  {FeatureScheme::Decoupled, true}, {FeatureScheme::Coupled, false},
+          {FeatureScheme::Coupled, true},     {FeatureScheme::Points, false},   {FeatureScheme::Moments, false},
+          {FeatureScheme::Photometric, false}};
 }
 
 
@@ -118,7 +121,10 @@ auto siftMomentSettings(Config &c)
   return std::tie(c.method.oneToOne, c.featureGains, c.depth, c.robust, c.depthFeature);
 }
 
-bool isBaseline(FeatureScheme scheme) { return scheme == FeatureScheme::Points || scheme == FeatureScheme::Moments; }
+bool isBaseline(FeatureScheme scheme)
+{
+  return scheme == FeatureScheme::Points || scheme == FeatureScheme::Moments || scheme == FeatureScheme::Photometric;
+}
 
 } // namespace
 
@@ -130,6 +136,9 @@ ControllerConfig configFor(const Method &method, ControllerConfig config)
   if (isBaseline(method.scheme)) {
     const ControllerConfig defaults;
     siftMomentSettings(config) = siftMomentSettings(defaults);
+  }
+  if (method.scheme == FeatureScheme::Photometric) {
+    config.gain = kPhotometricGain; // its schedule is ViSP's example's, lambda included
   }
   return config;
 }
@@ -158,6 +167,7 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
     return makeMomentController(config);
   case FeatureScheme::Points:
   case FeatureScheme::Moments:
+  case FeatureScheme::Photometric:
     break;
   }
   const ControllerConfig accepted = configFor(config.method, config);
@@ -169,6 +179,13 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
   const BaselineSettings settings{config.dof, config.gain, config.desiredDepth, config.maxLinear, config.maxAngular};
   if (config.method.scheme == FeatureScheme::Points) {
     return std::make_unique<PointIbvsController>(settings);
+  }
+  if (config.method.scheme == FeatureScheme::Photometric) {
+    if (!config.referenceImage) {
+      throw Exception(Exception::Code::NotInitialized,
+                      "photometric: ControllerConfig::referenceImage (and camera) must hold the reference image");
+    }
+    return std::make_unique<PhotometricController>(settings, *config.referenceImage, config.camera);
   }
   return std::make_unique<ImageMomentsController>(settings);
 }

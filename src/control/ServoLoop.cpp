@@ -25,11 +25,18 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 
-// iterate()'s observe step, apart so its two failure reasons read in one place: false with outcome filled on a throw
-bool observeInto(Observer &observer, Correspondences &correspondences, IterationRecord &record, LoopOutcome &outcome)
+// iterate()'s observe step, apart so its two failure reasons read in one place: false with outcome filled on a throw;
+// the image instead of correspondences for a controller that servoes on it
+bool observeInto(Observer &observer, bool image, Correspondences &correspondences, vpImage<unsigned char> &current,
+                 IterationRecord &record, LoopOutcome &outcome)
 {
   try {
-    observer.observe(correspondences);
+    if (image) {
+      observer.observeImage(current);
+    }
+    else {
+      observer.observe(correspondences);
+    }
     record.observation = observer.lastStats();
   }
   catch (const Exception &e) {
@@ -53,11 +60,12 @@ bool observeInto(Observer &observer, Correspondences &correspondences, Iteration
 
 // iterate()'s control step, apart so all the controller's failures read in one place: nullptr with outcome filled
 const vpColVector *controlledTwist(TwistController &controller, const Correspondences &correspondences,
-                                   LoopOutcome &outcome)
+                                   const vpImage<unsigned char> &current, LoopOutcome &outcome)
 {
   const vpColVector *twist = nullptr;
   try {
-    twist = &controller.computeControlLaw(correspondences);
+    twist = controller.servoesOnImage() ? &controller.computeImageControlLaw(current)
+                                        : &controller.computeControlLaw(correspondences);
   }
   catch (const Exception &e) { // too few left after the controller's own checks: the view is lost
     outcome.reason =
@@ -180,10 +188,11 @@ bool ServoLoop::settled(const vpColVector &v)
 // observe, control, move: fills record and, when the run ends, outcome
 bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
 {
-  if (!observeInto(m_observer, m_correspondences, record, outcome)) {
+  const bool image = m_controller.servoesOnImage();
+  if (!observeInto(m_observer, image, m_correspondences, m_image, record, outcome)) {
     return true;
   }
-  const vpColVector *twist = controlledTwist(m_controller, m_correspondences, outcome);
+  const vpColVector *twist = controlledTwist(m_controller, m_correspondences, m_image, outcome);
   if (twist == nullptr) {
     return true;
   }
@@ -219,6 +228,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
 LoopOutcome ServoLoop::run()
 {
   m_windowCount = 0;
+  m_controller.startRun();
   m_period = m_robot.imposedPeriod().value_or(m_options.period);
   if (!detail::isPositiveFinite(m_period)) {
     throw Exception(Exception::Code::InvalidArgument, "ServoLoop: the robot imposes a period that is not > 0 s");

@@ -1,6 +1,7 @@
 #include <siftvs/experiments/RenderedObserver.h>
 
 #include <chrono>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -86,6 +87,25 @@ void RenderedObserver::observe(Correspondences &out)
   if (m_wrong) {
     m_wrong->apply(out);
   }
+}
+
+
+// render, then the grey image copied out (rows of the same size: no reallocation after the first)
+void RenderedObserver::observeImage(vpImage<unsigned char> &out)
+{
+  m_stats = control::ObservationStats{};
+  const auto t0 = Clock::now();
+  renderGray(true);
+  const auto t1 = Clock::now();
+  const auto rows = static_cast<unsigned int>(m_gray.rows), cols = static_cast<unsigned int>(m_gray.cols);
+  if (out.getRows() != rows || out.getCols() != cols) {
+    out.resize(rows, cols);
+  }
+  for (unsigned int i = 0; i < rows; ++i) {
+    std::memcpy(out[i], m_gray.ptr<unsigned char>(static_cast<int>(i)), cols);
+  }
+  m_stats.times.render = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  m_stats.times.extract = msSince(t1);
 }
 
 } // namespace siftvs::experiments

@@ -1,6 +1,7 @@
 #include <siftvs/experiments/SimulatedServo.h>
 
 #include <opencv2/core.hpp>
+#include <visp3/core/vpImageConvert.h>
 
 #include <siftvs/Exception.h>
 #include <siftvs/sim/KatanaArm.h>
@@ -49,11 +50,15 @@ SimulatedServo::SimulatedServo(const SimulatedServoSpec &spec)
   m_scene.model().forward();
   m_wMcRef = m_scene.cameraPose(); // where the robot got (within its reach tolerance): the image's pose
   m_Zstar = m_scene.targetDepth(m_wMcRef) * (1.0 + p.depthError);
+  const cv::Mat &referenceGray = m_observer.renderGray();
+  auto referenceImage = std::make_shared<vpImage<unsigned char>>();
+  vpImageConvert::convert(referenceGray, *referenceImage); // the photometric method's I*
+  m_referenceImage = std::move(referenceImage);
   if (spec.sharedReference) {
     m_matcher.setReference(spec.sharedReference); // checks that it was made with the same camera and SIFT
   }
   else {
-    m_matcher.setReference(m_observer.renderGray());
+    m_matcher.setReference(referenceGray);
   }
   if (p.lightIntensity != 1.0 || p.lightAzimuthDeg != 0.0) {
     m_scene.setLightChange(p.lightIntensity, p.lightAzimuthDeg); // the current frames only
@@ -124,6 +129,10 @@ std::unique_ptr<control::TwistController> SimulatedServo::makeController(const c
 {
   control::ControllerConfig c = config;
   c.desiredDepth = m_Zstar;
+  if (c.method.servoesOnImage()) { // the reference image and the intrinsics the matcher has too
+    c.referenceImage = m_referenceImage;
+    c.camera = m_controllerCam;
+  }
   return control::makeController(c);
 }
 

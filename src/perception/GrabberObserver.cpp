@@ -1,6 +1,7 @@
 #include <siftvs/perception/GrabberObserver.h>
 
 #include <chrono>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <utility>
@@ -91,6 +92,20 @@ void GrabberObserver::observe(Correspondences &out)
   }
   m_stats = observationStats(m_matcher.lastStats());
   m_stats.times.render = acquireMs;
+}
+
+
+// acquire only; the grey frame copied out (its storage reused when the size stays)
+void GrabberObserver::observeImage(vpImage<unsigned char> &out)
+{
+  m_stats = control::ObservationStats{};
+  const auto t0 = Clock::now();
+  acquire();
+  m_stats.times.render = msSince(t0);
+  if (out.getRows() != m_gray.getRows() || out.getCols() != m_gray.getCols()) {
+    out.resize(m_gray.getRows(), m_gray.getCols());
+  }
+  std::memcpy(out.bitmap, m_gray.bitmap, m_gray.getSize()); // vpImage's operator= allocates a copy each time
 }
 
 

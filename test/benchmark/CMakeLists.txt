@@ -47,6 +47,10 @@ siftvs_benchmark_refused(bad_ring_angle "not an angle" --key-views rings:20,95:8
 siftvs_benchmark_refused(missing_memory "neither rings" --key-views ${CMAKE_CURRENT_BINARY_DIR}/no_such_memory)
 siftvs_benchmark_refused(memory_with_ideal "needs the rendered observer" --key-views rings:30:4 --observer ideal)
 siftvs_benchmark_refused(bad_blend "hand-over-blend" --key-views rings:30:4 --hand-over-blend -1)
+siftvs_benchmark_refused(photometric_ideal "photometric servoes on the rendered image" --methods photometric
+  --observer ideal)
+siftvs_benchmark_refused(photometric_memory "photometric servoes on the rendered image" --methods photometric
+  --key-views rings:30:4)
 set_tests_properties(benchmark_cli.tiny benchmark_cli.bad_tilt_in_4dof benchmark_cli.katana_six_dof
   benchmark_cli.look_at_in_4dof benchmark_cli.bad_method benchmark_cli.bad_shard
   benchmark_cli.merge_missing PROPERTIES ENVIRONMENT "${_benchmark_env}")

@@ -9,3 +9,4 @@ siftvs_add_gtest(test_route_follower SOURCES test_route_follower.cpp LIBS siftvs
 siftvs_add_gtest(test_plane_homography_controller SOURCES test_plane_homography_controller.cpp LIBS siftvs::control)
 siftvs_add_gtest(test_essential_matrix_controller SOURCES test_essential_matrix_controller.cpp LIBS siftvs::control)
 siftvs_add_gtest(test_visp_robot SOURCES test_visp_robot.cpp LIBS siftvs::control)
+siftvs_add_gtest(test_photometric_controller SOURCES test_photometric_controller.cpp LIBS siftvs_control_internal)

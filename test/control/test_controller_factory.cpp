@@ -7,6 +7,7 @@
 
 #include "ImageMomentsController.h"
 #include "MomentController.h"
+#include "PhotometricController.h"
 #include "PointIbvsController.h"
 
 namespace siftvs::control
@@ -31,13 +32,15 @@ Exception::Code codeOf(F &&f)
 TEST(Method, EveryNameRoundTrips)
 {
   const std::vector<Method> all = Method::all();
-  ASSERT_EQ(all.size(), 6u);
+  ASSERT_EQ(all.size(), 7u);
   for (const Method &m : all) {
     EXPECT_EQ(Method::parse(m.name()), m) << m.name();
   }
   EXPECT_EQ(Method::parse("decoupled"), Method::parse("decoupled:full"));
   EXPECT_EQ(Method::parse("coupled:one-to-one").scheme, FeatureScheme::Coupled);
   EXPECT_TRUE(Method::parse("coupled:one-to-one").oneToOne);
+  EXPECT_TRUE(Method::parse("photometric").servoesOnImage());
+  EXPECT_FALSE(Method::parse("points").servoesOnImage());
 }
 
 TEST(Method, ListsParseInOrder)
@@ -51,7 +54,8 @@ TEST(Method, ListsParseInOrder)
 
 TEST(Method, UnknownNamesAreRejected)
 {
-  for (const char *bad : {"hybrid", "decoupled:diagonal", "points:full", "", "decoupled:", ":full"}) {
+  for (const char *bad :
+       {"hybrid", "decoupled:diagonal", "points:full", "photometric:full", "", "decoupled:", ":full"}) {
     EXPECT_EQ(codeOf([bad] { Method::parse(bad); }), Exception::Code::InvalidArgument) << bad;
   }
   EXPECT_EQ(codeOf([] { Method::parseList(""); }), Exception::Code::InvalidArgument);
@@ -80,6 +84,27 @@ TEST(ControllerFactory, BuildsTheRightController)
   EXPECT_NE(dynamic_cast<const PointIbvsController *>(makeController(config).get()), nullptr);
   config.method = Method::parse("moments");
   EXPECT_NE(dynamic_cast<const ImageMomentsController *>(makeController(config).get()), nullptr);
+  config.method = Method::parse("photometric");
+  config.referenceImage = std::make_shared<const vpImage<unsigned char>>(240, 320, 128);
+  config.camera.initPersProjWithoutDistortion(250, 250, 159.5, 119.5);
+  const auto photometric = makeController(config);
+  EXPECT_NE(dynamic_cast<const PhotometricController *>(photometric.get()), nullptr);
+  EXPECT_TRUE(photometric->servoesOnImage());
+}
+
+TEST(ControllerFactory, PhotometricTakesViSPsGainAndNeedsTheReferenceImage)
+{
+  ControllerConfig config;
+  config.gain = 3.0;
+  config.robust = true;
+  const ControllerConfig photometric = configFor(Method::parse("photometric"), config);
+  EXPECT_DOUBLE_EQ(photometric.gain, kPhotometricGain) << "ViSP's example's lambda";
+  EXPECT_FALSE(photometric.robust) << "a baseline takes no SIFT-moment setting";
+  EXPECT_DOUBLE_EQ(configFor(Method::parse("points"), config).gain, 3.0) << "the others keep the caller's gain";
+  EXPECT_EQ(codeOf([&] { makeController(photometric); }), Exception::Code::NotInitialized);
+  ControllerConfig small = photometric;
+  small.referenceImage = std::make_shared<const vpImage<unsigned char>>(60, 80, 128);
+  EXPECT_EQ(codeOf([&] { makeController(small); }), Exception::Code::InvalidArgument);
 }
 
 TEST(ControllerFactory, RunsTheCallersServo)
@@ -153,11 +178,13 @@ TEST(ControllerFactory, ConfigForGivesEachMethodWhatItTakes)
   config.robust = true;
   config.depthFeature = ScaleMode::Mean;
   config.gain = 3.0;
+  config.referenceImage = std::make_shared<const vpImage<unsigned char>>(240, 320, 128); // photometric's
   for (const Method &method : Method::all()) {
     const ControllerConfig c = configFor(method, config);
     EXPECT_EQ(c.method, method);
-    EXPECT_EQ(c.gain, 3.0) << "every method keeps the gain";
-    const bool baseline = method.scheme == FeatureScheme::Points || method.scheme == FeatureScheme::Moments;
+    EXPECT_EQ(c.gain, method.servoesOnImage() ? kPhotometricGain : 3.0) << "every other method keeps the gain";
+    const bool baseline = method.scheme == FeatureScheme::Points || method.scheme == FeatureScheme::Moments ||
+                          method.scheme == FeatureScheme::Photometric;
     EXPECT_EQ(c.featureGains.empty(), baseline) << method.name();
     EXPECT_EQ(c.depth == DepthMode::ConstantDesired, baseline) << method.name();
     EXPECT_EQ(c.robust, !baseline) << method.name();

@@ -1,4 +1,4 @@
-// Every controller of siftvs::control on ideal correspondences, through the library's one loop
+// Every controller of siftvs::control that reads correspondences (all but photometric) on ideal correspondences, through the library's one loop
 // (synthetic::runSyntheticServo): each servoes a simulated camera to the goal in 4DOF and 6DOF
 // (so signs and frames of the ViSP baselines are wired right), 4DOF twists leave wx, wy at zero,
 // and too few correspondences throw for every method.
@@ -28,6 +28,9 @@ TEST(Controllers, EveryMethodConvergesOnIdealCorrespondences)
   const SyntheticScene scene(SceneOptions{});
   const vpHomogeneousMatrix cdMo = frontoParallelPose(kZstar);
   for (const Method &method : Method::all()) {
+    if (method.servoesOnImage()) {
+      continue; // photometric reads images, not correspondences: test_photometric_controller
+    }
     for (int dof : {4, 6}) {
       ControllerConfig config;
       config.method = method;
@@ -72,6 +75,9 @@ TEST(Controllers, TooFewCorrespondencesThrowForEveryMethod)
   Correspondences c = scene.correspondences(cdMo, cdMo);
   c.resize(3);
   for (const Method &method : Method::all()) {
+    if (method.servoesOnImage()) {
+      continue; // photometric reads images, not correspondences: test_photometric_controller
+    }
     ControllerConfig config;
     config.method = method;
     const auto controller = makeController(config);
@@ -86,6 +92,9 @@ TEST(Controllers, ANonFiniteCorrespondenceThrowsForEveryMethod)
   Correspondences c = scene.correspondences(displacedPose(cdMo, 0.01, 0, 0, 0, 0, 0), cdMo);
   c[3].current.x = std::nan("");
   for (const Method &method : Method::all()) {
+    if (method.servoesOnImage()) {
+      continue; // photometric reads images, not correspondences: test_photometric_controller
+    }
     ControllerConfig config;
     config.method = method;
     const auto controller = makeController(config);

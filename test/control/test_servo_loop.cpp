@@ -1,6 +1,7 @@
 // ServoLoop with scripted parts: it ends on what the observer, the controller and the robot do
 // (settled, too few matches, controller error, a NaN twist, a robot limit, the iteration limit, an
-// interrupt), always stops the robot, never sends a bad twist, hands every iteration and the final
+// interrupt), always stops the robot, never sends a bad twist, gives a controller of images the image
+// (and a clear stop when the observer has none), hands every iteration and the final
 // state to its listeners in order, and never lets the ground truth decide anything.
 #include <atomic>
 #include <cmath>
@@ -417,6 +418,80 @@ TEST(ServoLoop, RejectsBadOptions)
   options.safetyMaxAngular = 1.0;
   options.safetyMaxLinear = 0.0;
   EXPECT_THROW(ServoLoop(p.observer, p.controller, p.robot, options), Exception);
+}
+
+// servoes on the image: the twist along x is the image's first pixel, in mm/s; counts startRun()
+class ImageController : public ScriptedController
+{
+public:
+  int runs = 0;
+  int imageCalls = 0;
+
+  bool servoesOnImage() const override { return true; }
+  const vpColVector &computeImageControlLaw(const vpImage<unsigned char> &image) override
+  {
+    ++imageCalls;
+    m_v = vpColVector(6, 0.0);
+    m_v[0] = 1e-3 * image[0][0];
+    return m_v;
+  }
+  void startRun() override { ++runs; }
+
+private:
+  vpColVector m_v;
+};
+
+
+// gives images of one grey level, falling by one per call, and counts the calls of each kind
+class ImageObserver : public ScriptedObserver
+{
+public:
+  int imageCalls = 0;
+  unsigned char level = 5;
+
+  void observeImage(vpImage<unsigned char> &out) override
+  {
+    ++imageCalls;
+    if (out.getSize() == 0) {
+      out.resize(4, 4);
+    }
+    out = level > 0 ? level-- : level;
+  }
+};
+
+TEST(ServoLoop, AControllerOfImagesGetsTheImageAndNoCorrespondences)
+{
+  ImageObserver observer;
+  ImageController controller;
+  RecordingRobot robot;
+  LoopOptions options;
+  options.maxIterations = 3;
+  options.settle.iterations = 0;
+  ServoLoop loop(observer, controller, robot, options);
+  EXPECT_EQ(loop.run().reason, StopReason::IterationLimit);
+  EXPECT_EQ(observer.imageCalls, 3);
+  EXPECT_EQ(observer.calls, 0) << "no correspondences asked for";
+  EXPECT_EQ(controller.imageCalls, 3);
+  EXPECT_EQ(controller.calls, 0);
+  ASSERT_EQ(robot.applied.size(), 3u);
+  EXPECT_DOUBLE_EQ(robot.applied[0][0], 5e-3); // the image of that iteration
+  EXPECT_DOUBLE_EQ(robot.applied[2][0], 3e-3);
+  EXPECT_EQ(controller.runs, 1);
+  loop.run();
+  EXPECT_EQ(controller.runs, 2) << "every run starts with startRun()";
+}
+
+TEST(ServoLoop, AnObserverWithoutImagesStopsAControllerOfImages)
+{
+  ScriptedObserver observer; // correspondences only: the interface's default observeImage() throws
+  ImageController controller;
+  RecordingRobot robot;
+  ServoLoop loop(observer, controller, robot);
+  const LoopOutcome outcome = loop.run();
+  EXPECT_EQ(outcome.reason, StopReason::PerceptionError);
+  EXPECT_NE(outcome.message.find("no image"), std::string::npos) << outcome.message;
+  EXPECT_TRUE(robot.applied.empty());
+  EXPECT_EQ(robot.stops, 1);
 }
 
 TEST(ServoLoop, RunsAgainFromScratch)

@@ -2,7 +2,9 @@
 // target's depth), an unreachable start is refused by the robot, not by ground truth, one set-up
 // runs several starts, a perturbed poster (ViT-VS) is what the current frames see, drawn by the
 // run's seed, while the reference stays the clean one's, and on it the depth read from positions
-// with refined correspondences ends within 0.5 mm where the mean SIFT scale does not.
+// with refined correspondences ends within 0.5 mm where the mean SIFT scale does not. The photometric
+// method servoes on the rendered image from a small displacement to within 0.5 mm, and an observer
+// without images stops it with PerceptionError before any motion.
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
@@ -139,6 +141,51 @@ TEST(SimulatedServo, OnThePerturbedPosterTheSpreadWithRefinementEndsWithinHalfAM
   };
   EXPECT_GT(finalMm(ScaleMode::Mean, false), 1.0) << "the premise: the defaults settle off the goal here";
   EXPECT_LT(finalMm(ScaleMode::Spread, true), 0.5);
+}
+
+} // namespace
+} // namespace siftvs::experiments
+
+namespace siftvs::experiments
+{
+namespace
+{
+
+TEST(SimulatedServo, PhotometricConvergesFromASmallDisplacementOnThePoster)
+{
+  SimulatedServoSpec spec;
+  spec.scene = sim::SceneSpec{"poster", "", "", sim::RenderOptions{640, 480, false, 2000}};
+  SimulatedServo servo(spec);
+  ASSERT_EQ(servo.referenceImage()->getCols(), 640u);
+  control::ControllerConfig config = control::configFor(control::Method::parse("photometric"), {});
+  config.dof = 6;
+  const auto controller = servo.makeController(config); // the reference image and the camera filled in
+  ASSERT_TRUE(controller->servoesOnImage());
+  control::LoopOptions options;
+  options.maxIterations = 200;
+  control::RunScorer scorer;
+  const control::LoopOutcome o = servo.run(sim::Displacement{10, -10, 20, 1, -1, 3}, *controller, options, {&scorer});
+  EXPECT_EQ(o.reason, control::StopReason::Settled) << o.message;
+  EXPECT_LT(1e3 * scorer.score().finalTranslation, 0.5);
+  EXPECT_LT(scorer.score().finalRotation * 180.0 / M_PI, 0.5);
+  EXPECT_TRUE(scorer.score().strictSuccess);
+}
+
+TEST(SimulatedServo, PhotometricNeedsAnImageTheIdealObserverDoesNotHave)
+{
+  SimulatedServo servo(specFor("free"));
+  control::ControllerConfig config = control::configFor(control::Method::parse("photometric"), {});
+  const auto controller = servo.makeController(config);
+  struct NoImage : control::Observer // correspondences only, as IdealObserver and a user's tracker
+  {
+    control::ObservationStats stats;
+    void observe(Correspondences &) override {}
+    const control::ObservationStats &lastStats() const override { return stats; }
+  } observer;
+  const control::LoopOutcome o = servo.run(sim::Displacement{5, 0, 0, 0, 0, 0}, *controller, {}, {}, 1, &observer);
+  EXPECT_EQ(o.reason, control::StopReason::PerceptionError);
+  EXPECT_NE(o.message.find("no image"), std::string::npos) << o.message;
+  EXPECT_EQ(o.iterations, 0);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // GrabberObserver: one frame per observe() from any vpFrameGrabber, matched against the reference; the
 // grabber's failures, an empty frame and the end of the input as IoError naming the frame; grey and colour
-// grabbers alike. PlaneImageGrabber: ViSP's image simulator as a grabber that follows a pose.
+// grabbers alike; the frame alone (observeImage) for the photometric method. PlaneImageGrabber: ViSP's image simulator as a grabber that follows a pose.
+#include <algorithm>
 #include <climits>
 #include <stdexcept>
 #include <utility>
@@ -169,6 +170,28 @@ TEST_F(GrabberObserverTest, SaysWhenTheInputEnded)
   EXPECT_NE(message.find("ended after 2 frames"), std::string::npos) << message;
   EXPECT_TRUE(observer.ended());
   EXPECT_EQ(observer.frames(), 2u);
+}
+
+TEST_F(GrabberObserverTest, GivesTheImageWithoutMatchingForThePhotometricMethod)
+{
+  wMc = displacement(0, 0, -590, 0, 0, 0) * vpHomogeneousMatrix(0, 0, 0, M_PI, 0, 0); // nothing to match
+  GrabberObserver observer(poster, matcher);
+  vpImage<unsigned char> I;
+  observer.observeImage(I);
+  EXPECT_TRUE(std::equal(I.bitmap, I.bitmap + I.getSize(), observer.lastImage().bitmap));
+  EXPECT_EQ(I.getWidth(), kPosterCols);
+  EXPECT_EQ(observer.frames(), 1u);
+  EXPECT_EQ(observer.lastStats().matches, 0u) << "no matching: the stats have the acquisition only";
+  EXPECT_GT(observer.lastStats().times.render, 0.0);
+  EXPECT_EQ(observer.lastStats().times.extract, 0.0);
+  wMc = displacement(5, 0, 0, 0, 0, 0);
+  const unsigned char *storage = I.bitmap;
+  observer.observeImage(I);
+  EXPECT_TRUE(std::equal(I.bitmap, I.bitmap + I.getSize(), observer.lastImage().bitmap));
+  EXPECT_EQ(I.bitmap, storage) << "the caller's storage reused";
+  FlakyGrabber flaky(poster, 1, false);
+  GrabberObserver failing(flaky, matcher);
+  EXPECT_EQ(codeOf([&] { failing.observeImage(I); }), Exception::Code::IoError);
 }
 
 TEST_F(GrabberObserverTest, TooFewMatchesStayTooFewCorrespondences)

@@ -37,3 +37,6 @@ servo_cli_test(bad_depth_feature 2 "depth-feature" ${servo} --scene free --dof 4
   --depth-feature area --initial "0 0 0 0 0 0" --out ${out} --no-plots)
 servo_cli_test(depth_feature_baseline 2 "depth feature" ${servo} --scene free --dof 4 --scheme points
   --depth-feature scale --initial "0 0 0 0 0 0" --out ${out} --no-plots)
+# the photometric baseline servoes on the rendered image (no SIFT) from a small displacement
+servo_cli_test(photometric_poster 0 "settled after [0-9]+ iterations, converged" ${servo} --scene poster --dof 6
+  --method photometric --initial "10 -10 20 1 -1 3" --out ${out} --no-plots)

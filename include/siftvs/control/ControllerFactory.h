@@ -19,6 +19,9 @@
 #include <string>
 #include <vector>
 
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpImage.h>
+
 #include <siftvs/MomentServo.h>
 #include <siftvs/control/TwistController.h>
 
@@ -28,10 +31,11 @@ namespace siftvs::control
 //! Which features drive the camera.
 enum class FeatureScheme
 {
-  Decoupled, //!< the paper's weighted SIFT moments (Decoupled4Dof / Decoupled6Dof)
-  Coupled,   //!< uniform centroid, mean scale and orientation (and line distortion in 6DOF)
-  Points,    //!< ViSP vpFeaturePoint IBVS over every matched point
-  Moments    //!< ViSP vpFeatureMomentCommon on the matched points as a discrete moment object
+  Decoupled,  //!< the paper's weighted SIFT moments (Decoupled4Dof / Decoupled6Dof)
+  Coupled,    //!< uniform centroid, mean scale and orientation (and line distortion in 6DOF)
+  Points,     //!< ViSP vpFeaturePoint IBVS over every matched point
+  Moments,    //!< ViSP vpFeatureMomentCommon on the matched points as a discrete moment object
+  Photometric //!< ViSP vpFeatureLuminance on the image itself (no correspondences): photometric visual servoing
 };
 
 } // namespace siftvs::control
@@ -43,8 +47,11 @@ struct siftvs::EnumNames<siftvs::control::FeatureScheme>
   using E = siftvs::control::FeatureScheme;             //!< the enum named
   static constexpr const char *what = "feature scheme"; //!< for error messages
   //! one name each
-  static constexpr std::array<EnumName<E>, 4> table = {
-      {{E::Decoupled, "decoupled"}, {E::Coupled, "coupled"}, {E::Points, "points"}, {E::Moments, "moments"}}};
+  static constexpr std::array<EnumName<E>, 5> table = {{{E::Decoupled, "decoupled"},
+                                                        {E::Coupled, "coupled"},
+                                                        {E::Points, "points"},
+                                                        {E::Moments, "moments"},
+                                                        {E::Photometric, "photometric"}}};
 };
 
 namespace siftvs::control
@@ -52,8 +59,8 @@ namespace siftvs::control
 
 /*!
   \brief A method as named on command lines: "decoupled:full", "decoupled:one-to-one",
-  "coupled:full", "coupled:one-to-one", "points", "moments" ("decoupled" and "coupled" alone mean
-  ":full").
+  "coupled:full", "coupled:one-to-one", "points", "moments", "photometric" ("decoupled" and "coupled"
+  alone mean ":full").
 */
 struct Method
 {
@@ -66,12 +73,20 @@ struct Method
   static std::vector<Method> parseList(const std::string &names);
   //! Every method, in the order of the list above.
   static std::vector<Method> all();
-  //! The canonical name ("decoupled:full", ..., "points", "moments").
+  //! The canonical name ("decoupled:full", ..., "points", "moments", "photometric").
   std::string name() const;
+  //! Whether the method servoes on the image itself, not on correspondences (photometric).
+  bool servoesOnImage() const { return scheme == FeatureScheme::Photometric; }
 
   //! Same scheme and controller.
   bool operator==(const Method &other) const { return scheme == other.scheme && oneToOne == other.oneToOne; }
 };
+
+/*!
+  \brief \f$ \lambda \f$ of the photometric method, 1/s: the value of ViSP 3.5's example
+  photometricVisualServoingWithoutVpServo.cpp (both of its stages), which configFor() gives it.
+*/
+constexpr double kPhotometricGain = 30.0;
 
 //! Everything makeController() needs.
 struct ControllerConfig
@@ -91,13 +106,20 @@ struct ControllerConfig
     own feature is ScaleMode::Mean.
   */
   ScaleMode depthFeature = ScaleMode::Spread;
+  /*!
+    Photometric only: the reference image, grey, taken at the desired pose (the controller keeps a copy), and the
+    camera's intrinsics at its resolution (pixels; no distortion).
+  */
+  std::shared_ptr<const vpImage<unsigned char>> referenceImage;
+  vpCameraParameters camera; //!< photometric only: the intrinsics of referenceImage and of the current images
 };
 
 /*!
-  \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments) run as a
-  ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one controller, feature gains, a
+  \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments,
+  photometric) run as a ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one controller, feature gains, a
   depth model other than Z*, robust means, the depth feature) go back to their defaults for them; the
-  SIFT-moment schemes keep every setting. The one place that says what each method takes.
+  SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain, kPhotometricGain (set
+  ControllerConfig::gain afterwards to tune it). The one place that says what each method takes.
 */
 ControllerConfig configFor(const Method &method, ControllerConfig config);
 
@@ -106,7 +128,9 @@ ControllerConfig configFor(const Method &method, ControllerConfig config);
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
   depth mode other than Z*, robust means or a depth feature other than the default on a ViSP baseline
-  (a configuration that configFor() would change).
+  (a configuration that configFor() would change); NotInitialized for photometric without
+  ControllerConfig::referenceImage, InvalidArgument for a reference image too small (see
+  docs/photometric.md).
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
 

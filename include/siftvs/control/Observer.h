@@ -10,6 +10,9 @@
 #include <cstddef>
 #include <vector>
 
+#include <visp3/core/vpImage.h>
+
+#include <siftvs/Exception.h>
 #include <siftvs/SiftPoint.h>
 #include <siftvs/control/ViewGraph.h>
 
@@ -43,7 +46,8 @@ struct ObservationStats
 };
 
 /*!
-  \brief Produces this iteration's correspondences between the current view and the reference.
+  \brief Produces this iteration's correspondences between the current view and the reference (observe()),
+  or the current image itself (observeImage(), for the photometric method).
 
   Implementations: rendered images matched with SIFT (siftvs::experiments::RenderedObserver), ideal
   keypoints of a synthetic scene (siftvs::synthetic::SyntheticObserver), or a user's own camera.
@@ -64,7 +68,22 @@ public:
   */
   virtual void observe(Correspondences &out) = 0;
 
-  //! Counts and times of the last observe() call, also after it threw.
+  /*!
+    \brief Takes the current view as a grey image into \p out (resized as needed), without matching: the
+    observation of a controller that servoes on the image itself (TwistController::servoesOnImage()). The
+    stats then have render (taking the image) and extract (its conversion) only, and no counts.
+    \throw siftvs::Exception InvalidArgument from this default: an observer of correspondences only (ideal
+    keypoints) has no image to give; IoError when the camera gives no image.
+  */
+  virtual void observeImage(vpImage<unsigned char> &out)
+  {
+    (void)out;
+    throw Exception(Exception::Code::InvalidArgument,
+                    "this observer gives correspondences only, no image: a method that servoes on the image "
+                    "(photometric) needs a camera image");
+  }
+
+  //! Counts and times of the last observe() or observeImage() call, also after it threw.
   virtual const ObservationStats &lastStats() const = 0;
 };
 

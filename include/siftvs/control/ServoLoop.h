@@ -63,8 +63,9 @@ struct LoopOptions
   \brief Runs observer -> controller -> robot until the servo settles, the iteration limit, or a
   failure of perception, controller or robot; whatever ends it, the robot is stopped.
 
-  Each iteration k: the observer takes the view (a TooFewCorrespondences exception ends the run
-  with StopReason::TooFewMatches), the controller computes the twist (a TooFewCorrespondences
+  A run begins with TwistController::startRun(). Each iteration k: the observer takes the view, as
+  correspondences (a TooFewCorrespondences exception ends the run with StopReason::TooFewMatches) or, for a
+  controller that servoes on the image (TwistController::servoesOnImage()), as the image itself, the controller computes the twist (a TooFewCorrespondences
   exception, e.g. after it dropped outliers, also ends it with TooFewMatches; any other with
   ControllerError), the loop checks it is finite and scales it down to LoopOptions::safetyMaxLinear and
   safetyMaxAngular if needed (a safety net for a user's controller), the robot applies it for one period
@@ -120,6 +121,7 @@ private:
   std::vector<LoopListener *> m_listeners;
   GroundTruth m_groundTruth;
   Correspondences m_correspondences;
+  vpImage<unsigned char> m_image;                            // the current image, for a controller that servoes on it
   vpColVector m_twist = vpColVector(6, 0.0);                 // the applied twist
   std::array<Twist, SettleCriterion::kMaxWindow> m_window{}; // the last twists / lambda
   int m_windowCount = 0;                                     // twists seen in this run

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include <visp3/core/vpColVector.h>
+#include <visp3/core/vpImage.h>
 
+#include <siftvs/Exception.h>
 #include <siftvs/SiftPoint.h>
 
 namespace siftvs::control
@@ -24,7 +26,8 @@ struct ControllerTimings
 };
 
 /*!
-  \brief Computes a camera twist from one iteration's correspondences.
+  \brief Computes a camera twist from one iteration's correspondences, or (servoesOnImage()) from the
+  current image itself.
 
   The twist is \f$ (v_x, v_y, v_z, \omega_x, \omega_y, \omega_z) \f$ in the current camera frame
   (x right, y down, z forward), m/s and rad/s, zero on the axes a 4DOF controller does not drive,
@@ -47,6 +50,24 @@ public:
     \throw siftvs::Exception when it cannot (see the class comment); the last good state is kept.
   */
   virtual const vpColVector &computeControlLaw(const Correspondences &correspondences) = 0;
+  /*!
+    \brief Whether the controller servoes on the current image (ServoLoop then calls
+    Observer::observeImage() and computeImageControlLaw()) instead of correspondences: false unless
+    overridden (the photometric method).
+  */
+  virtual bool servoesOnImage() const { return false; }
+  /*!
+    \brief The twist for this grey image of the current view, taken with the camera the controller was given.
+    \return as computeControlLaw(). \throw siftvs::Exception as computeControlLaw(); InvalidArgument from
+    this default (a controller of correspondences).
+  */
+  virtual const vpColVector &computeImageControlLaw(const vpImage<unsigned char> &image)
+  {
+    (void)image;
+    throw Exception(Exception::Code::InvalidArgument, "this controller servoes on correspondences, not on images");
+  }
+  //! A new run begins (ServoLoop::run() calls it first): forget what the last run left (an iteration count).
+  virtual void startRun() {}
   //! Feature error e = s - s* of the last successful call (its size depends on the controller).
   virtual const vpColVector &error() const = 0;
   //! Names of the rows of error(); empty when it has one pair of rows per point (point IBVS).

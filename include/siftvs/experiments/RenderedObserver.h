@@ -1,6 +1,7 @@
 /*!
   \file RenderedObserver.h
-  \brief The simulated camera: render the servo camera, match it with SIFT against the reference.
+  \brief The simulated camera: render the servo camera, match it with SIFT against the reference (or give
+  the image itself, for the photometric method).
 */
 #ifndef SIFTVS_EXPERIMENTS_RENDEREDOBSERVER_H
 #define SIFTVS_EXPERIMENTS_RENDEREDOBSERVER_H
@@ -38,6 +39,8 @@ public:
 
   //! Renders, converts to grey, matches. \throw siftvs::Exception TooFewCorrespondences (see SiftMatcher::match).
   void observe(Correspondences &out) override;
+  //! Renders and converts to grey (perturbed as set), without matching: for the photometric method.
+  void observeImage(vpImage<unsigned char> &out) override;
   const control::ObservationStats &lastStats() const override { return m_stats; }
 
   /*!

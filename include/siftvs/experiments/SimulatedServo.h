@@ -75,11 +75,14 @@ public:
   double desiredDepth() const { return m_Zstar; }
   /*!
     \brief The controller of \p config for this scene: control::makeController(\p config) with Z* =
-    desiredDepth() (m), whatever \p config.desiredDepth says.
+    desiredDepth() (m), whatever \p config.desiredDepth says; for the photometric method also the reference
+    image (referenceImage()) and controllerIntrinsics().
     \throw siftvs::Exception (InvalidArgument) as makeController(), e.g. for a setting \p config's method
     does not take (control::configFor() gives the configuration it takes).
   */
   std::unique_ptr<control::TwistController> makeController(const control::ControllerConfig &config) const;
+  //! The reference image, grey, as the matcher got it (the photometric method's \f$ I^* \f$).
+  const std::shared_ptr<const vpImage<unsigned char>> &referenceImage() const { return m_referenceImage; }
   //! The intrinsics the controller and the matcher use (perturbed by the intrinsics error).
   const vpCameraParameters &controllerIntrinsics() const { return m_controllerCam; }
   //! The true camera pose in the reference camera frame, cdMc (ground truth).
@@ -112,6 +115,7 @@ private:
   Perturbations m_perturbations;
   vpHomogeneousMatrix m_wMcRef;
   double m_Zstar = 0.0;
+  std::shared_ptr<const vpImage<unsigned char>> m_referenceImage;
   cv::Mat m_cleanTexture;       // the reference image's texture (with Perturbations::texture only)
   cv::Mat m_perturbedTexture;   // scratch for the run's
   long long m_textureSeed = -1; // the run seed of the texture now in the model, -1 for the clean one

@@ -67,6 +67,8 @@ public:
 
   //! Acquires the next frame and writes its correspondences. \throw siftvs::Exception as the class says.
   void observe(Correspondences &out) override;
+  //! Acquires the next frame into \p out, grey, without matching (the photometric method). \throw as observe().
+  void observeImage(vpImage<unsigned char> &out) override;
   const control::ObservationStats &lastStats() const override;
 
   //! The last frame acquired, grey (empty before the first observe()).
