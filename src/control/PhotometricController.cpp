@@ -9,7 +9,6 @@
 #include <siftvs/Exception.h>
 #include <siftvs/TwistLimits.h>
 
-#include "Numeric.h"
 
 namespace siftvs::control
 {
@@ -23,22 +22,6 @@ constexpr std::array<unsigned int, 4> kAxes4Dof = {0, 1, 2, 5}; // vx, vy, vz, w
 double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
 {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-
-// the settings checked as the ViSP baselines check theirs
-const BaselineSettings &checked(const BaselineSettings &settings)
-{
-  if (settings.dof != 4 && settings.dof != 6) {
-    throw Exception(Exception::Code::InvalidArgument, "photometric: dof must be 4 or 6");
-  }
-  for (double value : {settings.gain, settings.desiredDepth, settings.maxLinear, settings.maxAngular}) {
-    if (!detail::isPositiveFinite(value)) {
-      throw Exception(Exception::Code::InvalidArgument,
-                      "photometric: gain, desired depth and speed limits must be finite and > 0");
-    }
-  }
-  return settings;
 }
 
 
@@ -56,7 +39,7 @@ vpCameraParameters halved(const vpCameraParameters &cam, unsigned int factor)
 // I* at half resolution, its features and L*, H* once
 PhotometricController::PhotometricController(const BaselineSettings &settings, const vpImage<unsigned char> &reference,
                                              const vpCameraParameters &camera)
-  : m_settings(checked(settings)),
+  : m_settings(checkedBaselineSettings(settings, "photometric")),
     m_fullRows(reference.getRows()),
     m_fullCols(reference.getCols()),
     m_camera(halved(camera, kDownsample))

@@ -22,19 +22,26 @@ double milliseconds(std::chrono::steady_clock::time_point a, std::chrono::steady
 } // namespace
 
 
-// checks the settings once
-VispTaskController::VispTaskController(const BaselineSettings &settings) : m_settings(settings)
+// the baselines' one check of their settings
+const BaselineSettings &checkedBaselineSettings(const BaselineSettings &settings, const char *who)
 {
   if (settings.dof != 4 && settings.dof != 6) {
-    throw Exception(Exception::Code::InvalidArgument, "ViSP baseline: dof must be 4 or 6");
+    throw Exception(Exception::Code::InvalidArgument, std::string(who) + ": dof must be 4 or 6");
   }
   for (double value : {settings.gain, settings.desiredDepth, settings.maxLinear, settings.maxAngular}) {
     if (!detail::isPositiveFinite(value)) {
       throw Exception(Exception::Code::InvalidArgument,
-                      "ViSP baseline: gain, desired depth and speed limits must be finite and > 0");
+                      std::string(who) + ": gain, desired depth and speed limits must be finite and > 0");
     }
   }
+  return settings;
 }
+
+
+// checks the settings once
+VispTaskController::VispTaskController(const BaselineSettings &settings)
+  : m_settings(checkedBaselineSettings(settings, "ViSP baseline"))
+{}
 
 
 // at least n correspondences

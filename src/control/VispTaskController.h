@@ -29,6 +29,12 @@ struct BaselineSettings
 };
 
 /*!
+  \brief \p settings, checked: \throw siftvs::Exception InvalidArgument, the message starting with \p who, for a
+  dof other than 4 or 6 or a gain, depth or limit that is not finite and > 0.
+*/
+const BaselineSettings &checkedBaselineSettings(const BaselineSettings &settings, const char *who);
+
+/*!
   \brief Base of PointIbvsController and ImageMomentsController.
 
   vpServo in ViSP 3.5 cannot remove a feature, and the number of correspondences changes every
