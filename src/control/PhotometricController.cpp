@@ -103,6 +103,8 @@ void PhotometricController::startRun()
   m_diverging = 0;
   m_sinceLowest = 0;
   m_lowestSse = 0.0;
+  m_firstSse = 0.0;
+  m_sse = 0.0;
 }
 
 
@@ -188,6 +190,9 @@ const vpColVector &PhotometricController::computeImageControlLaw(const vpImage<u
   }
   const auto built = Clock::now();
 
+  if (m_calls == 0) {
+    m_firstSse = sse;
+  }
   checkProgress(sse);
   solveTwist(g, m_calls < kLevenbergMarquardtIterations ? kMuLevenbergMarquardt : kMuGaussNewton);
   ++m_calls;

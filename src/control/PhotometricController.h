@@ -42,8 +42,9 @@ namespace siftvs::control
   (diverging: the target leaving the view, an occluder), or when it has not fallen below kProgress times its
   lowest for kStallIterations calls (the error stopped decreasing: a local minimum outside the basin, another
   light), computeImageControlLaw() throws InvalidValue and the loop stops the robot. Near the goal the loop's
-  own settle rule ends the run first: the twist falls with the error. It reads no correspondences:
-  computeControlLaw() throws.
+  own settle rule ends the run first: the twist falls with the error. Far outside the basin the twist is small
+  too (the image's gradients no longer explain its error), so maySettle() holds only once the squared error has
+  fallen below kSettleErrorFraction of the run's first. It reads no correspondences: computeControlLaw() throws.
 */
 class PhotometricController : public TwistController
 {
@@ -55,7 +56,9 @@ public:
   static constexpr int kDivergenceIterations = 10;         //!< diverging calls in a row that end the run
   static constexpr double kProgress = 0.99;                //!< a new lowest error must be below this times the last one
   static constexpr int kStallIterations = 40;              //!< calls without a new lowest error that end the run
-  static constexpr unsigned int kDownsample = 2;           //!< image side divided by this (block average)
+  //! the error must have fallen below this fraction of the run's first before a small twist may settle the loop
+  static constexpr double kSettleErrorFraction = 0.01;
+  static constexpr unsigned int kDownsample = 2; //!< image side divided by this (block average)
 
   /*!
     \brief A controller servoing to \p reference (grey, taken with \p camera at the desired pose; copied).
@@ -74,6 +77,8 @@ public:
   */
   const vpColVector &computeImageControlLaw(const vpImage<unsigned char> &image) override;
   void startRun() override;
+  //! True once the error has fallen below kSettleErrorFraction of the run's first: a small twist is then the goal.
+  bool maySettle() const override { return m_calls > 0 && m_sse <= kSettleErrorFraction * m_firstSse; }
 
   //! \f$ I - I^* \f$ over the pixels used (intensity levels, 0..255 scale), of the last call that got an image.
   const vpColVector &error() const override { return m_error; }
@@ -112,6 +117,7 @@ private:
   ControllerTimings m_timings;
   double m_sse = 0.0;
   double m_lowestSse = 0.0;
+  double m_firstSse = 0.0;
   int m_calls = 0;       // successful calls of this run
   int m_diverging = 0;   // calls in a row above kDivergenceFactor × the lowest
   int m_sinceLowest = 0; // calls since the last new lowest error

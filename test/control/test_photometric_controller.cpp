@@ -1,8 +1,8 @@
 // PhotometricController on images of a smooth poster rendered by ViSP's vpImageSimulator: L* agrees with
 // central differences of the intensities it actually uses (so the halved intrinsics and the signs are right),
 // the twist is zero at the reference and reduces the error along every axis, 4DOF leaves wx, wy at 0, the
-// Levenberg-Marquardt stage ends after its 90 calls and startRun() brings it back, and the two stop rules
-// (diverging, stalled) end a run with InvalidValue.
+// Levenberg-Marquardt stage ends after its 90 calls and startRun() brings it back, a small twist settles only
+// once the error has fallen, and the two stop rules (diverging, stalled) end a run with InvalidValue.
 #include <cmath>
 #include <random>
 
@@ -202,6 +202,25 @@ TEST(PhotometricController, TheLevenbergMarquardtStageEndsAndStartRunRestartsIt)
   PhotometricController fresh(settings(6), poster.view(vpHomogeneousMatrix()), camera());
   fresh.startRun();
   EXPECT_EQ(fresh.computeImageControlLaw(I), levenbergMarquardt) << "startRun() forgets the run";
+}
+
+TEST(PhotometricController, ASmallTwistSettlesOnlyOnceTheErrorHasFallen)
+{
+  Poster poster;
+  PhotometricController controller(settings(6), poster.view(vpHomogeneousMatrix()), camera());
+  controller.startRun();
+  EXPECT_FALSE(controller.maySettle()) << "no call yet";
+  controller.computeImageControlLaw(poster.view(along(0, 0.02)));
+  const double first = controller.sumOfSquaredErrors();
+  EXPECT_FALSE(controller.maySettle()) << "far from the goal a small twist is a local minimum, not the goal";
+  controller.computeImageControlLaw(poster.view(along(0, 0.01)));
+  EXPECT_GT(controller.sumOfSquaredErrors(), PhotometricController::kSettleErrorFraction * first);
+  EXPECT_FALSE(controller.maySettle());
+  controller.computeImageControlLaw(poster.view(along(0, 0.0002)));
+  EXPECT_LE(controller.sumOfSquaredErrors(), PhotometricController::kSettleErrorFraction * first);
+  EXPECT_TRUE(controller.maySettle());
+  controller.startRun();
+  EXPECT_FALSE(controller.maySettle()) << "a new run";
 }
 
 TEST(PhotometricController, AStalledErrorEndsTheRun)
