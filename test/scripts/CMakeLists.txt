@@ -1,5 +1,5 @@
 # Tests of the Python figure and report scripts (plot_run.py, paper_figures.py, robustness_table.py,
-# lookat_table.py).
+# lookat_table.py, photometric_table.py).
 # They need Debian's /usr/bin/python3 with python3-matplotlib and python3-numpy; a `python3` earlier
 # on PATH (e.g. pyenv's) usually lacks matplotlib, so only /usr/bin is searched.
 find_program(SIFTVS_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -62,4 +62,12 @@ if(SIFTVS_BASH)
   add_test(NAME scripts.test_sh_unknown_argument COMMAND ${SIFTVS_BASH} ${PROJECT_SOURCE_DIR}/scripts/test.sh --bogus)
   set_tests_properties(scripts.test_sh_unknown_argument PROPERTIES
     PASS_REGULAR_EXPRESSION "usage: scripts/test.sh \\[--all\\]" LABELS scripts TIMEOUT 30)
+endif()
+
+# scripts/photometric_table.py, standard library only
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.photometric_table
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_photometric_table.py)
+  set_tests_properties(scripts.photometric_table PROPERTIES
+    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()
