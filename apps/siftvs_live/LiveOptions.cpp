@@ -1,6 +1,7 @@
 #include "LiveOptions.h"
 
 #include <siftvs/Exception.h>
+#include <siftvs/control/ControllerFactory.h>
 
 namespace siftvs::live
 {
@@ -63,6 +64,10 @@ void validate(LiveSettings &s)
   const int inputs = !s.video.empty() + !s.v4l2.empty() + !s.simulate.empty();
   if (inputs != 1) {
     reject("give exactly one of --video, --v4l2 and --simulate");
+  }
+  if (siftvs::control::Method::parse(s.method).servoesOnImage()) { // also an unknown name, with the list
+    reject("--method photometric: siftvs_live servoes on and draws SIFT matches; the photometric baseline runs in "
+           "siftvs_servo, siftvs_benchmark and the library (docs/photometric.md)");
   }
   const bool simulatedRobot = s.robot != RobotKind::None;
   if (!s.simulate.empty() && !simulatedRobot) {

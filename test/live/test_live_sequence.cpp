@@ -97,6 +97,8 @@ TEST(LiveSequence, BadCommandLinesAreRefusedWithAReason)
        "does not move"},
       {"--video a%03d.png --robot arm " + intrinsicsArguments(), "--robot"},
       {"--video a%03d.png --dof 5 " + intrinsicsArguments(), "--dof"},
+      {"--video a%03d.png --method photometric " + intrinsicsArguments(), "siftvs_live servoes on and draws SIFT"},
+      {"--video a%03d.png --method hybrid " + intrinsicsArguments(), "unknown method 'hybrid'"},
   };
   for (const auto &[arguments, reason] : cases) {
     EXPECT_EQ(runLive(arguments, out), 2) << arguments;
