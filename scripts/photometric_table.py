@@ -13,11 +13,11 @@ DIR holds run_photometric.sh's runs. Printed:
 Only the standard library is used; every number is read from results.json or runs.csv.
 """
 import argparse
-import csv
-import json
 import os
 import statistics
 import sys
+
+from lookat_table import load, score  # one reader of siftvs_benchmark's run directories
 
 #: (photometric run, committed run of the other methods, label)
 PROTOCOLS = [
@@ -37,24 +37,6 @@ PAIRED = [
 ]
 OTHERS = ["decoupled:full", "points"]
 RULES = ["strict", "vitvs", "cns"]
-
-
-def load(run_dir):
-    """(results.json's per-method aggregates, runs.csv's rows) of one run, or None when absent."""
-    path = os.path.join(run_dir, "results.json")
-    if not os.path.isfile(path):
-        return None
-    with open(path) as f:
-        methods = json.load(f)["methods"]
-    with open(os.path.join(run_dir, "runs.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    return methods, rows
-
-
-def score(aggregate, rule):
-    """'k/n [lo, hi]' for one rule of one method's aggregate."""
-    lo, hi = aggregate[f"{rule}_ci95"]
-    return f"{aggregate[f'{rule}_successes']}/{aggregate['n']} [{lo:.2f}, {hi:.2f}]"
 
 
 def by_start(rows, method):

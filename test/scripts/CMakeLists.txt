@@ -31,29 +31,14 @@ else()
                   "not found (apt-get install python3-matplotlib python3-numpy)")
 endif()
 
-# scripts/robustness_table.py needs only the standard library
+# the report scripts that need only the standard library, one test each
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  add_test(NAME scripts.robustness_table
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_table.py)
-  set_tests_properties(scripts.robustness_table PROPERTIES
-    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
-endif()
-
-# scripts/lookat_table.py, standard library only
-if(Python3_Interpreter_FOUND)
-  add_test(NAME scripts.lookat_table
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_lookat_table.py)
-  set_tests_properties(scripts.lookat_table PROPERTIES
-    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
-endif()
-
-# scripts/handover_table.py, standard library only
-if(Python3_Interpreter_FOUND)
-  add_test(NAME scripts.handover_table
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_handover_table.py)
-  set_tests_properties(scripts.handover_table PROPERTIES
-    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
+  foreach(script robustness_table lookat_table handover_table photometric_table)
+    add_test(NAME scripts.${script} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
+    set_tests_properties(scripts.${script} PROPERTIES
+      ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
+  endforeach()
 endif()
 
 # scripts/test.sh refuses an argument it does not know before installing or building anything
@@ -62,12 +47,4 @@ if(SIFTVS_BASH)
   add_test(NAME scripts.test_sh_unknown_argument COMMAND ${SIFTVS_BASH} ${PROJECT_SOURCE_DIR}/scripts/test.sh --bogus)
   set_tests_properties(scripts.test_sh_unknown_argument PROPERTIES
     PASS_REGULAR_EXPRESSION "usage: scripts/test.sh \\[--all\\]" LABELS scripts TIMEOUT 30)
-endif()
-
-# scripts/photometric_table.py, standard library only
-if(Python3_Interpreter_FOUND)
-  add_test(NAME scripts.photometric_table
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_photometric_table.py)
-  set_tests_properties(scripts.photometric_table PROPERTIES
-    ENVIRONMENT "SIFTVS_SCRIPTS_DIR=${PROJECT_SOURCE_DIR}/scripts" LABELS scripts TIMEOUT 60)
 endif()
