@@ -83,6 +83,15 @@ def ablation_table(results_dir):
     return lines
 
 
+def emit(lines, out):
+    """The tables' lines to stdout, and to the file \p out when given."""
+    text = "\n".join(lines) + "\n"
+    sys.stdout.write(text)
+    if out:
+        with open(out, "w") as f:
+            f.write(text)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", required=True, help="run_lookat.sh's output directory")
@@ -97,11 +106,7 @@ def main(argv):
     ablation = ablation_table(args.results)
     if ablation:
         lines += [""] + ablation
-    text = "\n".join(lines) + "\n"
-    sys.stdout.write(text)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
+    emit(lines, args.out)
     return 0
 
 

@@ -17,7 +17,7 @@ import os
 import statistics
 import sys
 
-from lookat_table import load, score  # one reader of siftvs_benchmark's run directories
+from lookat_table import emit, load, score  # one reader and writer of siftvs_benchmark's run directories
 
 #: (photometric run, committed run of the other methods, label)
 PROTOCOLS = [
@@ -136,11 +136,7 @@ def main(argv):
     parser.add_argument("--out", help="write the tables here as well as to stdout")
     args = parser.parse_args(argv)
     lines = protocol_table(args.results, args.committed) + [""] + paired_table(args.results)
-    text = "\n".join(lines) + "\n"
-    sys.stdout.write(text)
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
+    emit(lines, args.out)
     return 0
 
 

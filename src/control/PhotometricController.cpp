@@ -5,9 +5,12 @@
 #include <string>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <siftvs/Exception.h>
 #include <siftvs/TwistLimits.h>
+
+#include "Numeric.h"
 
 
 namespace siftvs::control
@@ -33,6 +36,31 @@ vpCameraParameters halved(const vpCameraParameters &cam, unsigned int factor)
   return vpCameraParameters(cam.get_px() / f, cam.get_py() / f, (cam.get_u0() - shift) / f, (cam.get_v0() - shift) / f);
 }
 
+
+// the intrinsics, checked: finite focal lengths > 0 and a finite principal point
+const vpCameraParameters &checkedCamera(const vpCameraParameters &cam)
+{
+  if (!detail::isPositiveFinite(cam.get_px()) || !detail::isPositiveFinite(cam.get_py()) ||
+      !std::isfinite(cam.get_u0()) || !std::isfinite(cam.get_v0())) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "photometric: the camera's focal lengths must be finite and > 0, its principal point finite");
+  }
+  return cam;
+}
+
+
+// the (vx, vy, vz, wz) block of a 6x6 matrix
+Eigen::Matrix4d axes4Dof(const Eigen::Matrix<double, 6, 6> &H)
+{
+  Eigen::Matrix4d A;
+  for (unsigned int r = 0; r < 4; ++r) {
+    for (unsigned int c = 0; c < 4; ++c) {
+      A(r, c) = H(kAxes4Dof[r], kAxes4Dof[c]);
+    }
+  }
+  return A;
+}
+
 } // namespace
 
 
@@ -42,7 +70,7 @@ PhotometricController::PhotometricController(const BaselineSettings &settings, c
   : m_settings(checkedBaselineSettings(settings, "photometric")),
     m_fullRows(reference.getRows()),
     m_fullCols(reference.getCols()),
-    m_camera(halved(camera, kDownsample))
+    m_camera(halved(checkedCamera(camera), kDownsample))
 {
   const unsigned int rows = m_fullRows / kDownsample, cols = m_fullCols / kDownsample;
   if (rows < kMinHalfSide || cols < kMinHalfSide) {
@@ -70,10 +98,25 @@ PhotometricController::PhotometricController(const BaselineSettings &settings, c
     }
   }
   m_error.resize(m_Lstar.getRows(), 0.0);
+  requireTexture();
+}
+
+
+// H* on the servoed axes must be invertible: a blank or one-directional reference gives the law nothing to solve
+void PhotometricController::requireTexture() const
+{
+  const Eigen::MatrixXd A = m_settings.dof == 6 ? Eigen::MatrixXd(m_H) : Eigen::MatrixXd(axes4Dof(m_H));
+  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues(); // ascending
+  if (!(eigenvalues[0] > kMinConditioning * eigenvalues[eigenvalues.size() - 1])) {
+    throw Exception(Exception::Code::DegeneratePointSet,
+                    "photometric: the reference image has too little texture (its intensity gradients do not "
+                    "determine every servoed axis); photometric servoing needs a textured view");
+  }
 }
 
 
 // 2x2 block means, rounded
+static_assert(PhotometricController::kDownsample == 2, "downsample() averages 2x2 blocks");
 void PhotometricController::downsample(const vpImage<unsigned char> &full, vpImage<unsigned char> &half)
 {
   for (unsigned int i = 0; i < half.getRows(); ++i) {
@@ -118,13 +161,10 @@ void PhotometricController::solveTwist(const Eigen::Matrix<double, 6, 1> &g, dou
     x = A.ldlt().solve(g);
   }
   else {
-    Eigen::Matrix4d A;
+    Eigen::Matrix4d A = axes4Dof(m_H);
+    A.diagonal() *= 1.0 + mu;
     Eigen::Vector4d b;
     for (unsigned int r = 0; r < 4; ++r) {
-      for (unsigned int c = 0; c < 4; ++c) {
-        A(r, c) = m_H(kAxes4Dof[r], kAxes4Dof[c]);
-      }
-      A(r, r) *= 1.0 + mu;
       b[r] = g[kAxes4Dof[r]];
     }
     const Eigen::Vector4d y = A.ldlt().solve(b);

@@ -58,12 +58,14 @@ public:
   static constexpr int kStallIterations = 40;              //!< calls without a new lowest error that end the run
   //! the error must have fallen below this fraction of the run's first before a small twist may settle the loop
   static constexpr double kSettleErrorFraction = 0.01;
-  static constexpr unsigned int kDownsample = 2; //!< image side divided by this (block average)
+  static constexpr double kMinConditioning = 1e-9; //!< smallest / largest eigenvalue of H* a reference must give
+  static constexpr unsigned int kDownsample = 2;   //!< image side divided by this (block average)
 
   /*!
     \brief A controller servoing to \p reference (grey, taken with \p camera at the desired pose; copied).
     \throw siftvs::Exception InvalidArgument for bad settings (as the ViSP baselines) or a reference smaller than
-    kDownsample × 48 pixels a side.
+    kDownsample × 48 pixels a side or intrinsics that are not finite (focal lengths > 0); DegeneratePointSet for a
+    reference with too little texture (H* on the servoed axes near singular: kMinConditioning).
   */
   PhotometricController(const BaselineSettings &settings, const vpImage<unsigned char> &reference,
                         const vpCameraParameters &camera);
@@ -99,6 +101,8 @@ private:
 
   //! Averages \p full over kDownsample × kDownsample blocks into \p half (sized already).
   static void downsample(const vpImage<unsigned char> &full, vpImage<unsigned char> &half);
+  //! Throws DegeneratePointSet when H* on the servoed axes is near singular (a blank reference).
+  void requireTexture() const;
   //! Counts \p sse against the run's lowest; throws InvalidValue when diverging or stalled.
   void checkProgress(double sse);
   //! Solves the law's system on the servoed axes for gradient \p g; writes m_twist.

@@ -1,5 +1,8 @@
 // makeController and Method: every method name parses and prints back, lists parse, the factory
 // rejects what it cannot build with a clear InvalidArgument and runs a caller's MomentServo.
+#include <cmath>
+#include <memory>
+
 #include <gtest/gtest.h>
 
 #include <siftvs/Exception.h>
@@ -27,6 +30,18 @@ Exception::Code codeOf(F &&f)
   }
   ADD_FAILURE() << "no exception";
   return Exception::Code::IoError;
+}
+
+// an image with gradients in every direction (the photometric controller refuses a blank one)
+std::shared_ptr<const vpImage<unsigned char>> texturedImage(unsigned int rows, unsigned int cols)
+{
+  auto I = std::make_shared<vpImage<unsigned char>>(rows, cols);
+  for (unsigned int i = 0; i < rows; ++i) {
+    for (unsigned int j = 0; j < cols; ++j) {
+      (*I)[i][j] = static_cast<unsigned char>(128 + 60 * std::sin(0.13 * i) * std::cos(0.07 * j + 0.002 * i * j));
+    }
+  }
+  return I;
 }
 
 TEST(Method, EveryNameRoundTrips)
@@ -85,7 +100,7 @@ TEST(ControllerFactory, BuildsTheRightController)
   config.method = Method::parse("moments");
   EXPECT_NE(dynamic_cast<const ImageMomentsController *>(makeController(config).get()), nullptr);
   config.method = Method::parse("photometric");
-  config.referenceImage = std::make_shared<const vpImage<unsigned char>>(240, 320, 128);
+  config.referenceImage = texturedImage(240, 320);
   config.camera.initPersProjWithoutDistortion(250, 250, 159.5, 119.5);
   const auto photometric = makeController(config);
   EXPECT_NE(dynamic_cast<const PhotometricController *>(photometric.get()), nullptr);
@@ -178,7 +193,7 @@ TEST(ControllerFactory, ConfigForGivesEachMethodWhatItTakes)
   config.robust = true;
   config.depthFeature = ScaleMode::Mean;
   config.gain = 3.0;
-  config.referenceImage = std::make_shared<const vpImage<unsigned char>>(240, 320, 128); // photometric's
+  config.referenceImage = texturedImage(240, 320); // photometric's
   for (const Method &method : Method::all()) {
     const ControllerConfig c = configFor(method, config);
     EXPECT_EQ(c.method, method);

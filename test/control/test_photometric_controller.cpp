@@ -291,6 +291,21 @@ TEST(PhotometricController, BadInputIsRejected)
   bad.desiredDepth = std::nan("");
   EXPECT_EQ(codeOf([&] { PhotometricController(bad, poster.view(vpHomogeneousMatrix()), camera()); }),
             Exception::Code::InvalidArgument);
+  EXPECT_EQ(codeOf([&] { PhotometricController(settings(6), vpImage<unsigned char>(480, 640, 128), camera()); }),
+            Exception::Code::DegeneratePointSet)
+      << "a blank reference gives the law nothing to solve";
+  vpImage<unsigned char> stripes(480, 640);
+  for (unsigned int i = 0; i < 480; ++i) {
+    for (unsigned int j = 0; j < 640; ++j) {
+      stripes[i][j] = static_cast<unsigned char>(128 + 100 * std::sin(0.1 * j)); // no gradient along y
+    }
+  }
+  EXPECT_EQ(codeOf([&] { PhotometricController(settings(4), stripes, camera()); }), Exception::Code::DegeneratePointSet)
+      << "vertical stripes do not determine vy";
+  vpCameraParameters nanCamera;
+  nanCamera.initPersProjWithoutDistortion(std::nan(""), 502.3, 319.5, 239.5);
+  EXPECT_EQ(codeOf([&] { PhotometricController(settings(6), poster.view(vpHomogeneousMatrix()), nanCamera); }),
+            Exception::Code::InvalidArgument);
 }
 
 } // namespace
