@@ -59,13 +59,12 @@ bool observeInto(Observer &observer, bool image, Correspondences &correspondence
 
 
 // iterate()'s control step, apart so all the controller's failures read in one place: nullptr with outcome filled
-const vpColVector *controlledTwist(TwistController &controller, const Correspondences &correspondences,
+const vpColVector *controlledTwist(TwistController &controller, bool image, const Correspondences &correspondences,
                                    const vpImage<unsigned char> &current, LoopOutcome &outcome)
 {
   const vpColVector *twist = nullptr;
   try {
-    twist = controller.servoesOnImage() ? &controller.computeImageControlLaw(current)
-                                        : &controller.computeControlLaw(correspondences);
+    twist = image ? &controller.computeImageControlLaw(current) : &controller.computeControlLaw(correspondences);
   }
   catch (const Exception &e) { // too few left after the controller's own checks: the view is lost
     outcome.reason =
@@ -192,7 +191,7 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
   if (!observeInto(m_observer, image, m_correspondences, m_image, record, outcome)) {
     return true;
   }
-  const vpColVector *twist = controlledTwist(m_controller, m_correspondences, m_image, outcome);
+  const vpColVector *twist = controlledTwist(m_controller, image, m_correspondences, m_image, outcome);
   if (twist == nullptr) {
     return true;
   }
@@ -228,7 +227,6 @@ bool ServoLoop::iterate(IterationRecord &record, LoopOutcome &outcome)
 LoopOutcome ServoLoop::run()
 {
   m_windowCount = 0;
-  m_controller.startRun();
   m_period = m_robot.imposedPeriod().value_or(m_options.period);
   if (!detail::isPositiveFinite(m_period)) {
     throw Exception(Exception::Code::InvalidArgument, "ServoLoop: the robot imposes a period that is not > 0 s");
@@ -236,6 +234,7 @@ LoopOutcome ServoLoop::run()
   LoopOutcome outcome;
   IterationRecord record;
   try {
+    m_controller.startRun(); // inside: a controller that throws here still leaves the robot stopped
     const LoopStart start{m_options.maxIterations, m_period, m_controller.featureNames()};
     for (LoopListener *listener : m_listeners) {
       listener->onStart(start);
@@ -277,7 +276,7 @@ LoopOutcome ServoLoop::run()
       listener->onStop(outcome, finalState);
     }
   }
-  catch (...) { // a listener or the ground truth threw: stop the robot, then let the caller know
+  catch (...) { // a listener, the ground truth or startRun() threw: stop the robot, then let the caller know
     m_robot.stop();
     throw;
   }

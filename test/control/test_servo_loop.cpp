@@ -481,6 +481,22 @@ TEST(ServoLoop, AControllerOfImagesGetsTheImageAndNoCorrespondences)
   EXPECT_EQ(controller.runs, 2) << "every run starts with startRun()";
 }
 
+TEST(ServoLoop, AControllerThrowingAtTheStartOfARunLeavesTheRobotStopped)
+{
+  struct Failing : ScriptedController
+  {
+    void startRun() override { throw Exception(Exception::Code::NotInitialized, "no reference yet"); }
+  };
+  ScriptedObserver observer;
+  Failing controller;
+  RecordingRobot robot;
+  ServoLoop loop(observer, controller, robot);
+  EXPECT_THROW(loop.run(), Exception);
+  EXPECT_EQ(robot.stops, 1);
+  EXPECT_TRUE(robot.applied.empty());
+  EXPECT_EQ(observer.calls, 0);
+}
+
 TEST(ServoLoop, AnObserverWithoutImagesStopsAControllerOfImages)
 {
   ScriptedObserver observer; // correspondences only: the interface's default observeImage() throws
