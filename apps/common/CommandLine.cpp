@@ -74,6 +74,9 @@ void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec)
                  "robust estimator: usac-fast | usac-default | usac-accurate | ransac")
       ->transform(choices<perception::Estimator>());
   app.add_flag("!--no-tracking", spec.match.tracking.enabled, "match every frame in full (no guided matching)");
+  app.add_flag("!--no-follow", spec.match.follow.enabled,
+               "detect SIFT on every frame (by default a frame after a verified one is followed: the reference "
+               "patches aligned at their predicted positions, without detection)");
   app.add_flag("!--no-refine", spec.match.refine.enabled,
                "keep SIFT's own positions (by default every verified correspondence is refined by aligning the "
                "reference keypoint's patch into the current image: affine, gain and bias)");

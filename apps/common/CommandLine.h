@@ -45,7 +45,7 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config);
 //! --max-iterations, --period, --settle-mm, --settle-deg (into \p deferred).
 void addLoopOptions(CLI::App &app, control::LoopOptions &options, DeferredOptions &deferred);
 //! --octave-layers, --max-features, --downscale, --min-matches, --geometry, --full-matcher, --estimator,
-//! --no-tracking, --no-refine.
+//! --no-tracking, --no-follow, --no-refine.
 void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec);
 //! Parses and converts the deferred options. \throw siftvs::Exception InvalidArgument.
 void applyDeferred(const DeferredOptions &deferred, experiments::SimulatedServoSpec &spec, control::LoopOptions &loop);

@@ -33,6 +33,7 @@ std::string Progress::duration(double seconds)
 void Progress::add(const RunRow &row)
 {
   ++m_done;
+  m_iterations += row.iterations;
   auto &[successes, runs] = m_counts[row.method];
   successes += row.strictSuccess ? 1 : 0;
   ++runs;
@@ -51,18 +52,36 @@ void Progress::add(const RunRow &row)
       line += " | " + m + rate;
     }
   }
+  char rate[32];
+  std::snprintf(rate, sizeof(rate), " | %.1f it/s", iterationsPerSecond());
+  line += rate;
   line += " | ETA " + duration(eta);
   std::fprintf(m_stream, "\r%s\033[K", line.c_str());
   std::fflush(m_stream);
 }
 
 
-// a newline after the last redraw
+// iterations over the wall time so far (0 before a second has a run in it)
+double Progress::iterationsPerSecond() const
+{
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  return elapsed > 0.0 ? static_cast<double>(m_iterations) / elapsed : 0.0;
+}
+
+
+// a newline after the last redraw, then the totals
 void Progress::finish()
 {
-  if (m_shown && m_done > 0) {
+  if (m_done == 0) {
+    return;
+  }
+  if (m_shown) {
     std::fprintf(m_stream, "\n");
   }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+  std::fprintf(m_stream, "%zu runs, %lld servo iterations in %s: %.1f iterations per second\n", m_done, m_iterations,
+               duration(elapsed).c_str(), iterationsPerSecond());
+  std::fflush(m_stream);
 }
 
 } // namespace siftvs::benchmark

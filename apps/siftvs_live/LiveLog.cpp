@@ -9,8 +9,8 @@ namespace siftvs::live
 {
 
 // the file opened at once, so a bad path fails before the robot moves
-LiveLog::LiveLog(const std::string &path, const perception::GrabberObserver &observer)
-  : m_path(path), m_observer(observer), m_out(path)
+LiveLog::LiveLog(const std::string &path, const perception::GrabberObserver &observer, const FrameRate &rate)
+  : m_path(path), m_observer(observer), m_rate(rate), m_out(path)
 {
   if (!m_out) {
     throw Exception(Exception::Code::IoError, "cannot write --log " + path);
@@ -27,7 +27,7 @@ void LiveLog::onStart(const control::LoopStart &start)
   for (const std::string &name : start.featureNames) {
     m_out << ",e_" << name;
   }
-  m_out << ",v_x,v_y,v_z,w_x,w_y,w_z,acquire_ms,extract_ms,match_ms,verify_ms,features_ms,control_ms\n";
+  m_out << ",v_x,v_y,v_z,w_x,w_y,w_z,acquire_ms,extract_ms,match_ms,verify_ms,features_ms,control_ms,path,rate_hz\n";
 }
 
 
@@ -54,7 +54,7 @@ void LiveLog::onIteration(const control::IterationRecord &r)
   }
   const control::StageTimes &t = r.times;
   m_out << ',' << t.render << ',' << t.extract << ',' << t.match << ',' << t.verify << ',' << t.features << ','
-        << t.control << '\n';
+        << t.control << ',' << r.observation.path << ',' << m_rate.rateHz() << '\n';
   m_out.flush(); // a closed window ends the program at once: every row so far is on disk
 }
 

@@ -26,6 +26,7 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "AnnotatedView.h"
+#include "FrameRate.h"
 #include "LiveLog.h"
 #include "LiveOptions.h"
 #include "LiveRig.h"
@@ -140,9 +141,11 @@ int run(const LiveSettings &s)
   options.interrupt = &g_interrupt;
   siftvs::control::ServoLoop loop(keeping, *controller, rig.robot(), options);
   loop.addListener(view);
+  FrameRate rate(observer);
+  loop.addListener(rate);
   std::unique_ptr<LiveLog> log;
   if (!s.log.empty()) {
-    log = std::make_unique<LiveLog>(s.log, observer);
+    log = std::make_unique<LiveLog>(s.log, observer, rate);
     loop.addListener(*log);
   }
   if (s.robot != RobotKind::None && !s.simulate.empty()) {
@@ -151,6 +154,7 @@ int run(const LiveSettings &s)
   const siftvs::control::LoopOutcome outcome = loop.run();
   std::cout << "siftvs_live: " << siftvs::control::toString(outcome.reason) << " after " << outcome.iterations
             << " iterations: " << outcome.message << "\n";
+  std::cout << "siftvs_live: " << rate.summary() << "\n";
   if (s.robot != RobotKind::None && !s.simulate.empty()) {
     const vpHomogeneousMatrix cdMc = rig.goalMc();
     std::cout << "siftvs_live: the simulator's truth: " << 1e3 * cdMc.getTranslationVector().frobeniusNorm()

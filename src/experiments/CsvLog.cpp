@@ -25,7 +25,7 @@ CsvLog::CsvLog(const std::string &directory) : m_csv(directory + "/log.csv")
   }
   m_csv << "iteration,time_s,keypoints,matches,inliers,tracked,feature_error_norm,e1,e2,e3,e4,e5,e6,"
            "vx,vy,vz,wx,wy,wz,tx_mm,ty_mm,tz_mm,rx_deg,ry_deg,rz_deg,"
-           "t_render_ms,t_extract_ms,t_match_ms,t_verify_ms,t_features_ms,t_control_ms\n";
+           "t_render_ms,t_extract_ms,t_match_ms,t_verify_ms,t_features_ms,t_control_ms,path\n";
   m_csv << std::setprecision(9);
 }
 
@@ -74,7 +74,7 @@ void CsvLog::write(const control::IterationRecord &r)
   }
   const control::StageTimes &t = r.times;
   m_csv << ',' << t.render << ',' << t.extract << ',' << t.match << ',' << t.verify << ',' << t.features << ','
-        << t.control << '\n';
+        << t.control << ',' << o.path << '\n';
   m_csv.flush();
   m_lastIteration = r.iteration;
 }

@@ -68,6 +68,7 @@ nlohmann::json settingsJson(const SimulatedServoSpec &servo, const control::Cont
           {"estimator", nameOf(match.estimator)},
           {"tracking", match.tracking.enabled},
           {"refine", match.refine.enabled},
+          {"follow", match.follow.enabled},
           {"dof", controller.dof},
           {"gain", controller.gain},
           {"feature_gains", controller.featureGains},

@@ -17,6 +17,7 @@ siftvs_add_library(perception SOURCES
   Reference.cpp
   GuidedMatcher.cpp
   PatchRefiner.cpp
+  PatchFollower.cpp
   SiftMatcher.cpp
   MatchObservation.cpp
   VisualMemory.cpp

@@ -25,6 +25,17 @@ const char *noteOf(FallbackReason reason)
   return "low inlier ratio";
 }
 
+// the path's name from its table, whose names are static text
+const char *pathName(FramePath path)
+{
+  for (const auto &entry : EnumNames<FramePath>::table) {
+    if (entry.value == path) {
+      return entry.name;
+    }
+  }
+  return "";
+}
+
 } // namespace
 
 
@@ -33,13 +44,15 @@ control::ObservationStats observationStats(const MatchStats &m)
 {
   control::ObservationStats s;
   s.keypoints = m.keypoints;
-  s.matches = m.tracked ? m.trackedMatches : m.mutualMatches;
+  const bool followed = m.path == FramePath::Followed;
+  s.matches = followed ? m.followAligned : m.tracked ? m.trackedMatches : m.mutualMatches;
   // what is returned: the refined matches when the refinement ran and did not fall back
   s.inliers = m.refined > 0 && !m.refineFallback ? m.refined : m.inliers;
-  s.tracked = m.tracked;
-  s.note = noteOf(m.fallback);
+  s.tracked = followed || m.tracked;
+  s.note = followed ? "" : noteOf(m.fallback);
+  s.path = pathName(m.path);
   s.times.extract = m.extractMs;
-  s.times.match = m.matchMs;
+  s.times.match = m.matchMs + m.followMs;   // the followed attempt's alignment finds the matches
   s.times.verify = m.verifyMs + m.refineMs; // both post-process the matches
   return s;
 }

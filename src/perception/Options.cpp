@@ -115,6 +115,30 @@ void validateRefine(const char *where, const std::string &prefix, const RefineOp
   if (!detail::isPositiveFinite(r.maxPositionSigmaPx)) {
     reject(where, field("maxPositionSigmaPx").c_str(), "must be finite and > 0 px", r.maxPositionSigmaPx);
   }
+  if (r.scaleLevels < 0 || r.scaleLevels > 4) {
+    reject(where, field("scaleLevels").c_str(), "must be in [0, 4]", r.scaleLevels);
+  }
+}
+
+// the following ranges documented in Options.h
+void validateFollow(const FollowOptions &f)
+{
+  const char *where = "MatchOptions";
+  if (f.maxPatches < 1) {
+    reject(where, "follow.maxPatches", "must be >= 1", f.maxPatches);
+  }
+  if (!std::isfinite(f.marginPx) || f.marginPx < 0.0) {
+    reject(where, "follow.marginPx", "must be finite and >= 0 px", f.marginPx);
+  }
+  if (!std::isfinite(f.redetectFraction) || f.redetectFraction < 0.0 || f.redetectFraction > 1.0) {
+    reject(where, "follow.redetectFraction", "must be in [0, 1]", f.redetectFraction);
+  }
+  if (f.redetectPeriod < 0) {
+    reject(where, "follow.redetectPeriod", "must be >= 0", f.redetectPeriod);
+  }
+  if (!detail::isPositiveFinite(f.orderCellPx)) {
+    reject(where, "follow.orderCellPx", "must be finite and > 0 px", f.orderCellPx);
+  }
 }
 
 } // namespace
@@ -160,6 +184,7 @@ void validate(const MatchOptions &o)
   }
   validateTracking(o.tracking);
   validateRefine(where, "refine.", o.refine);
+  validateFollow(o.follow);
 }
 
 // log name of a geometry model

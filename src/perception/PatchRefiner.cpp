@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 #include <visp3/core/vpPixelMeterConversion.h>
 
 #include <siftvs/Exception.h>
@@ -644,9 +645,14 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
 }
 
 // validates and sizes the per-patch scratch once
-PatchRefiner::PatchRefiner(const RefineOptions &options) : m_options(options)
+PatchRefiner::PatchRefiner(const RefineOptions &options, int coarseLevels)
+  : m_options(options), m_coarseLevels(coarseLevels)
 {
   validate(options);
+  if (coarseLevels < 0 || coarseLevels > 4) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "PatchRefiner: coarseLevels must be in [0, 4], got " + std::to_string(coarseLevels));
+  }
   m_scratch.resize(1);
   sizeScratch(m_scratch[0]);
 }
@@ -662,25 +668,19 @@ void PatchRefiner::sizeScratch(Scratch &scratch) const
   scratch.du.resize(static_cast<std::size_t>(side));
 }
 
-// T and its five-tap derivatives, interleaved, once per reference
-void PatchRefiner::setReference(const cv::Mat &gray)
+namespace
 {
-  if (gray.empty() || (gray.type() != CV_32FC1 && gray.type() != CV_8UC1)) {
-    throw Exception(Exception::Code::InvalidArgument,
-                    "PatchRefiner::setReference: the reference must be a non-empty CV_8UC1 or CV_32FC1 image");
-  }
-  cv::Mat source = gray;
-  if (gray.type() == CV_8UC1) {
-    gray.convertTo(m_referenceFloat, CV_32F);
-    source = m_referenceFloat;
-  }
+
+// T and its five-tap derivatives, interleaved, of one float image into \p planes (CV_32FC3)
+void makePlanes(const cv::Mat &source, cv::Mat &planes)
+{
   const int rows = source.rows;
   const int cols = source.cols;
-  m_reference.create(rows, cols, CV_32FC3);
-  m_reference.setTo(cv::Scalar::all(0.0));
+  planes.create(rows, cols, CV_32FC3);
+  planes.setTo(cv::Scalar::all(0.0));
   for (int y = 0; y < rows; ++y) {
     const float *src = source.ptr<float>(y);
-    float *dst = m_reference.ptr<float>(y);
+    float *dst = planes.ptr<float>(y);
     for (int x = 0; x < cols; ++x) {
       dst[3 * x] = src[x];
     }
@@ -696,23 +696,103 @@ void PatchRefiner::setReference(const cv::Mat &gray)
       dst[3 * x + 2] = (8.0f * (p1[x] - m1[x]) - (p2[x] - m2[x])) * (1.0f / 12.0f);
     }
   }
-  m_referenceFloat.release();
 }
 
-// 8-bit to float once per frame, into the reused buffer
+// an image too small to halve again keeps a patch and its taps inside (2h + 1 + 4 px, with room to move)
+bool halvable(const cv::Mat &image, int halfSizePx)
+{
+  const int needed = 2 * (2 * halfSizePx + 1 + 8);
+  return image.cols >= needed && image.rows >= needed;
+}
+
+} // namespace
+
+// T and its five-tap derivatives, interleaved, once per reference and level (cv::pyrDown: x_k = x_0 / 2^k)
+void PatchRefiner::setReference(const cv::Mat &gray)
+{
+  if (gray.empty() || (gray.type() != CV_32FC1 && gray.type() != CV_8UC1)) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "PatchRefiner::setReference: the reference must be a non-empty CV_8UC1 or CV_32FC1 image");
+  }
+  gray.convertTo(m_referenceFloat, CV_32F);
+  m_reference.resize(1);
+  makePlanes(m_referenceFloat, m_reference[0]);
+  const int levels = m_options.scaleLevels + m_coarseLevels;
+  for (int level = 1; level <= levels && halvable(m_referenceFloat, m_options.halfSizePx); ++level) {
+    cv::pyrDown(m_referenceFloat, m_referenceNext);
+    cv::swap(m_referenceFloat, m_referenceNext);
+    m_reference.emplace_back();
+    makePlanes(m_referenceFloat, m_reference.back());
+  }
+  m_referenceFloat.release();
+  m_referenceNext.release();
+}
+
+// 8-bit to float once per frame, into the reused buffer; the coarser levels are made when a patch needs them
 void PatchRefiner::setCurrent(const cv::Mat &gray8)
 {
   if (gray8.empty() || gray8.type() != CV_8UC1) {
     throw Exception(Exception::Code::InvalidArgument,
                     "PatchRefiner::setCurrent: the current image must be a non-empty CV_8UC1 image");
   }
-  gray8.convertTo(m_current, CV_32F);
+  if (m_current.empty()) {
+    m_current.resize(1);
+  }
+  gray8.convertTo(m_current[0], CV_32F);
+  m_currentLevels = 1;
+}
+
+// the levels up to \p level, each a pyrDown of the one before (reusing the buffers of earlier frames)
+void PatchRefiner::ensureCurrentLevel(int level)
+{
+  while (m_currentLevels <= level &&
+         halvable(m_current[static_cast<std::size_t>(m_currentLevels - 1)], m_options.halfSizePx)) {
+    if (m_current.size() <= static_cast<std::size_t>(m_currentLevels)) {
+      m_current.emplace_back();
+    }
+    cv::pyrDown(m_current[static_cast<std::size_t>(m_currentLevels - 1)],
+                m_current[static_cast<std::size_t>(m_currentLevels)]);
+    ++m_currentLevels;
+  }
+}
+
+namespace
+{
+const cv::Mat kNoImage; // the planes and the current image before they are set
+} // namespace
+
+const cv::Mat &PatchRefiner::referencePlanes() const { return m_reference.empty() ? kNoImage : m_reference[0]; }
+
+const cv::Mat &PatchRefiner::currentImage() const { return m_currentLevels == 0 ? kNoImage : m_current[0]; }
+
+// round(∓log2 s) for the image that samples the patch more finely, clamped to the levels there are
+std::pair<int, int> PatchRefiner::levelsFor(const cv::Matx22d &A) const
+{
+  const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+  if (!(det > 0.0) || !std::isfinite(det) || m_options.scaleLevels == 0) {
+    return {0, 0};
+  }
+  const double octaves = 0.5 * std::log2(det); // log2 s, s = sqrt(det A)
+  const int k = static_cast<int>(std::lround(std::min(std::abs(octaves), 8.0)));
+  if (octaves < 0.0) {
+    return {std::min({k, m_options.scaleLevels, static_cast<int>(m_reference.size()) - 1}), 0};
+  }
+  return {0, std::min(k, m_options.scaleLevels)};
+}
+
+// each level up to level \p coarser at least and by \p coarser at most: a patch the scale already moved up is not
+// taken to a level so small that the patch covers most of it (an 80×60 level of 640×480 gave wrong fits)
+std::pair<int, int> PatchRefiner::levelsFor(const cv::Matx22d &A, int coarser) const
+{
+  const auto [l, m] = levelsFor(A);
+  const int references = static_cast<int>(m_reference.size()) - 1;
+  return {std::min({l + coarser, std::max(l, coarser), references}), std::min(m + coarser, std::max(m, coarser))};
 }
 
 // both images must be set before any patch is aligned
 void PatchRefiner::requireImages() const
 {
-  if (m_reference.empty() || m_current.empty()) {
+  if (m_reference.empty() || m_currentLevels == 0) {
     throw Exception(Exception::Code::NotInitialized,
                     "PatchRefiner::refine: call setReference() and setCurrent() first");
   }
@@ -721,7 +801,8 @@ void PatchRefiner::requireImages() const
 bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out)
 {
   requireImages();
-  return refineWith(m_scratch[0], xr, guess, out);
+  ensureCurrentLevel(levelsFor(guess.A).second);
+  return refineWith(m_scratch[0], xr, guess, out, 0, m_options);
 }
 
 // contiguous stripes of patches, one scratch each, so a stripe never shares buffers whichever thread runs it; a
@@ -729,6 +810,21 @@ bool PatchRefiner::refine(const cv::Point2d &xr, const PatchGuess &guess, Refine
 void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
                              std::vector<RefinedPatch> &out)
 {
+  refineAll(xr, guesses, out, 0, m_options);
+}
+
+// as the plain refineAll(), on levels \p coarser up and with \p options
+void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
+                             std::vector<RefinedPatch> &out, int coarser, const RefineOptions &options)
+{
+  if (coarser < 0 || coarser > m_coarseLevels) {
+    throw Exception(Exception::Code::InvalidArgument, "PatchRefiner::refineAll: coarser must be in [0, " +
+                                                          std::to_string(m_coarseLevels) + "], got " +
+                                                          std::to_string(coarser));
+  }
+  if (&options != &m_options) {
+    validate(options);
+  }
   if (xr.size() != guesses.size()) {
     throw Exception(Exception::Code::InvalidArgument, "PatchRefiner::refineAll: " + std::to_string(xr.size()) +
                                                           " positions but " + std::to_string(guesses.size()) +
@@ -736,6 +832,11 @@ void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vect
   }
   requireImages();
   const std::size_t count = xr.size();
+  int deepest = 0;
+  for (const PatchGuess &guess : guesses) {
+    deepest = std::max(deepest, levelsFor(guess.A, coarser).second);
+  }
+  ensureCurrentLevel(deepest); // before the threads, which only read the levels
   out.resize(count);
   const std::size_t byWork = std::max<std::size_t>(1, count / kMinPatchesPerStripe);
   const std::size_t stripes = std::min(byWork, static_cast<std::size_t>(std::max(1, cv::getNumThreads())));
@@ -747,7 +848,7 @@ void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vect
     for (int stripe = range.start; stripe < range.end; ++stripe) {
       const auto s = static_cast<std::size_t>(stripe);
       for (std::size_t k = s * count / stripes; k < (s + 1) * count / stripes; ++k) {
-        refineWith(m_scratch[s], xr[k], guesses[k], out[k]);
+        refineWith(m_scratch[s], xr[k], guesses[k], out[k], coarser, options);
       }
     }
   };
@@ -759,10 +860,38 @@ void PatchRefiner::refineAll(const std::vector<cv::Point2d> &xr, const std::vect
   }
 }
 
-// Gauss–Newton with the Jacobian predicted from the reference (see the class), then the acceptance checks
-bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out) const
+// the levels chosen from the guess; the options' pixel thresholds and the results converted between them
+bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out,
+                              int coarser, const RefineOptions &options) const
 {
-  const RefineOptions &o = m_options;
+  auto [l, m] = levelsFor(guess.A, coarser);
+  m = std::min(m, m_currentLevels - 1);
+  if (l == 0 && m == 0) {
+    return refineAt(scratch, m_reference[0], m_current[0], options, xr, guess, out);
+  }
+  // a level-k pixel x_k is the full-size x_0 = 2^k x_k (pyrDown's kernel is centred on the even pixels)
+  const double refScale = std::ldexp(1.0, l); // full-size reference px per level-l px
+  const double curScale = std::ldexp(1.0, m); // full-size current px per level-m px
+  RefineOptions o = options;
+  o.convergencePx /= curScale;
+  o.maxShiftPx /= curScale;
+  o.maxPositionSigmaPx /= curScale;
+  o.minGradient *= curScale; // grey levels per level-m px for the same grey levels per full-size px
+  const PatchGuess atLevels{guess.c * (1.0 / curScale), guess.A * (refScale / curScale)};
+  const bool ok = refineAt(scratch, m_reference[static_cast<std::size_t>(l)], m_current[static_cast<std::size_t>(m)], o,
+                           xr * (1.0 / refScale), atLevels, out);
+  out.c *= curScale;
+  out.A = out.A * (curScale / refScale);
+  out.positionSigmaPx *= curScale;
+  out.referenceLevel = l;
+  out.currentLevel = m;
+  return ok;
+}
+
+// Gauss–Newton with the Jacobian predicted from the reference (see the class), then the acceptance checks
+bool PatchRefiner::refineAt(Scratch &scratch, const cv::Mat &reference, const cv::Mat &current, const RefineOptions &o,
+                            const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out)
+{
   out = RefinedPatch();
   out.c = guess.c;
   out.A = guess.A;
@@ -777,7 +906,7 @@ bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const Pat
   // the reference pixels p = round(x_r) + k, k ∈ {−h…h}², read without interpolation (their five-tap derivatives
   // need two more pixels on each side), at the offsets d = p − x_r (|d| ≤ h + 0.5 per axis)
   PatchLayout layout;
-  if (!layOut(xr, o.halfSizePx, m_reference, layout, scratch.du.data())) {
+  if (!layOut(xr, o.halfSizePx, reference, layout, scratch.du.data())) {
     out.status = RefineStatus::OutsideImage;
     return false;
   }
@@ -785,7 +914,7 @@ bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const Pat
 
   // H0 = Σ J0 J0ᵀ with J0 = [Tu, Tv, Tu·du, Tu·dv, Tv·du, Tv·dv, −T, −1], once per patch
   NormalSums sums;
-  loadReference(m_reference, layout, samples, sums);
+  loadReference(reference, layout, samples, sums);
   const double count = layout.count;
   const double varT = sums.sTT - sums.sT * sums.sT / count;
   // flat patch: the translation block of JᵀJ / N; std(T) < 0.5 grey level also makes g and b inseparable
@@ -803,7 +932,7 @@ bool PatchRefiner::refineWith(Scratch &scratch, const cv::Point2d &xr, const Pat
   Iterate x;
   x.c = guess.c;
   x.A = A0;
-  if (!gaussNewton(m_current, layout, samples, ldlt, sums, o, guess.c, x, out)) {
+  if (!gaussNewton(current, layout, samples, ldlt, sums, o, guess.c, x, out)) {
     return false;
   }
   out.c = x.c;

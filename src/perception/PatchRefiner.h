@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -49,6 +50,8 @@ struct RefinedPatch
   double zncc = 0.0;                  //!< zero-mean normalised cross-correlation at the last linearisation, [−1, 1]
   double positionSigmaPx = 0.0;       //!< predicted standard deviation of c along its worst direction, px
   int iterations = 0;                 //!< Gauss–Newton steps computed (1: the guess was already converged)
+  int referenceLevel = 0;             //!< pyramid level of the reference the patch was read from (0: full size)
+  int currentLevel = 0;               //!< pyramid level of the current image it was aligned in (0: full size)
   RefineStatus status = RefineStatus::Refined; //!< Refined, or why refine() returned false
 };
 
@@ -111,6 +114,15 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
   corners within maxIterations); |sqrt(det A / det A0) − 1| > maxScaleChange; ZNCC < minCorrelation; g <= 0
   (after the correlation, whose sign g shares); predicted position standard deviation > maxPositionSigmaPx.
 
+  Scale levels (RefineOptions::scaleLevels): a patch whose guess scales by s = sqrt(det A0) far from 1 is
+  aligned between pyramid levels (cv::pyrDown, so a level-k pixel x_k is the full-size x_0 = 2^k·x_k): the
+  reference at level l = round(−log2 s) when s < 1 (the current image shows the patch smaller, so the full-size
+  reference holds detail the current image has lost), or the current image at level m = round(log2 s) when
+  s > 1 (a 17 px patch would otherwise spread over 3×17 current pixels and sample them sparsely), each clamped
+  to scaleLevels. The alignment then runs on the levels with c/2^m, A·2^l/2^m, and its pixel thresholds and
+  results are converted so that every option and every field stays in full-size current pixels. For
+  s ∈ [2^−½, 2^½) both levels are 0 and nothing changes.
+
   No heap allocation per patch, nor per frame once the image sizes and the thread count are stable (member
   buffers). refineAll() spreads patches over OpenCV's threads; one object is not safe to call from several
   threads. It keeps its own copy of the reference planes.
@@ -118,8 +130,12 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
 class PatchRefiner
 {
 public:
-  //! \throw siftvs::Exception (InvalidArgument) naming the bad field of \p options (enabled is ignored).
-  explicit PatchRefiner(const RefineOptions &options = RefineOptions());
+  /*!
+    \param options the alignment's settings. \param coarseLevels reference levels made beyond
+      RefineOptions::scaleLevels, for refineAll()'s coarse alignment, in [0, 4].
+    \throw siftvs::Exception (InvalidArgument) naming the bad field of \p options (enabled is ignored).
+  */
+  explicit PatchRefiner(const RefineOptions &options = RefineOptions(), int coarseLevels = 0);
 
   /*!
     \brief The reference grey image T (CV_8UC1 or CV_32FC1, grey levels 0–255): copied with its derivatives
@@ -130,7 +146,7 @@ public:
 
   /*!
     \brief The current grey image I (CV_8UC1): converted to float into a reused buffer, read by every refine()
-    until the next call.
+    until the next call; its coarser levels are made on the first patch that needs them.
     \throw siftvs::Exception (InvalidArgument) for an empty image or another type.
   */
   void setCurrent(const cv::Mat &gray8);
@@ -157,19 +173,44 @@ public:
   void refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
                  std::vector<RefinedPatch> &out);
 
+  /*!
+    \brief refineAll() \p coarser levels up from the ones the scale asks for (both images, as far as they go) and
+    with \p options instead of options(), still in full-size pixels: a coarse alignment whose basin is 2^coarser
+    times wider, to correct a prediction before the fine one (at most the coarseLevels of the constructor).
+    \throw siftvs::Exception as refineAll(), and InvalidArgument for bad \p options or \p coarser outside
+    [0, coarseLevels].
+  */
+  void refineAll(const std::vector<cv::Point2d> &xr, const std::vector<PatchGuess> &guesses,
+                 std::vector<RefinedPatch> &out, int coarser, const RefineOptions &options);
+
   //! Options in use.
   const RefineOptions &options() const { return m_options; }
   //! The reference as CV_32FC3 planes (T, ∂T/∂u, ∂T/∂v): grey levels and the five-tap derivative
   //! (−1, 8, 0, −8, 1)/12 in grey levels/px (v down), 0 on the two-pixel border; empty before setReference().
-  const cv::Mat &referencePlanes() const { return m_reference; }
+  const cv::Mat &referencePlanes() const;
   //! The current image as CV_32FC1 grey levels; empty before setCurrent().
-  const cv::Mat &currentImage() const { return m_current; }
+  const cv::Mat &currentImage() const;
+
+  /*!
+    \brief The pyramid levels (reference, current) a patch whose guess has the local map \p A is aligned
+    between (see the class); (0, 0) for a mirroring or non-finite A, which refine() rejects anyway.
+  */
+  std::pair<int, int> levelsFor(const cv::Matx22d &A) const;
+  //! The levels of levelsFor() \p coarser levels up, but none beyond level \p coarser unless the scale put it there.
+  std::pair<int, int> levelsFor(const cv::Matx22d &A, int coarser) const;
 
 private:
   RefineOptions m_options;
-  cv::Mat m_reference;      //!< CV_32FC3 (T, Tu, Tv), made by setReference()
-  cv::Mat m_referenceFloat; //!< scratch of setReference() for an 8-bit reference
-  cv::Mat m_current;        //!< CV_32FC1 I, reused across frames
+  int m_coarseLevels = 0; //!< reference levels beyond scaleLevels, for coarse alignment
+  //! CV_32FC3 (T, Tu, Tv) per reference level, made by setReference(); [0] is full size
+  std::vector<cv::Mat> m_reference;
+  cv::Mat m_referenceFloat; //!< scratch of setReference(): the reference level being made, float
+  cv::Mat m_referenceNext;  //!< scratch of setReference(): the next level
+  //! CV_32FC1 I per current level, reused across frames; [0] by setCurrent(), the others on demand
+  std::vector<cv::Mat> m_current;
+  int m_currentLevels = 0; //!< how many of m_current hold this frame's image
+  //! Makes the current levels up to \p level (those \p guesses need, for refineAll()) before any patch reads them.
+  void ensureCurrentLevel(int level);
   //! Per-patch buffers, one entry per sample (row-major over the patch).
   struct Scratch
   {
@@ -183,8 +224,12 @@ private:
 
   void sizeScratch(Scratch &scratch) const;
   void requireImages() const;
-  //! The alignment itself: reads only the images and options, writes only \p scratch and \p out.
-  bool refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out) const;
+  //! Chooses the levels, converts to them and back around refineAt(); reads only the images and options.
+  bool refineWith(Scratch &scratch, const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out, int coarser,
+                  const RefineOptions &o) const;
+  //! The alignment itself on one pair of levels, in their pixels and with \p o's thresholds in them.
+  static bool refineAt(Scratch &scratch, const cv::Mat &reference, const cv::Mat &current, const RefineOptions &o,
+                       const cv::Point2d &xr, const PatchGuess &guess, RefinedPatch &out);
 
   std::vector<Scratch> m_scratch; //!< one per stripe of refineAll(); the first also serves refine()
 };

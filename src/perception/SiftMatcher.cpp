@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <opencv2/calib3d.hpp>
 #include <string>
 
 #include <siftvs/Exception.h>
@@ -11,6 +13,8 @@
 #include "GuidedMatcher.h"
 #include "ImageInput.h"
 #include "KeyPointConversion.h"
+#include "Numeric.h"
+#include "PatchFollower.h"
 #include "PatchRefiner.h"
 #include "RatioMatcher.h"
 #include "Reference.h"
@@ -73,10 +77,35 @@ double modelDistancePx(const cv::Matx33d &A, const cv::Matx33d &B, const cv::Siz
 
 const std::vector<cv::KeyPoint> kNoKeypoints; // referenceKeypoints() before any reference
 
+// the followed frame's coarse alignment: levels up (4× the basin at 640×480, whose level 2 is 160×120), how many
+// patches (the first of every cell of the candidate order and some), and how many must agree on a homography
+constexpr int kCoarseLevels = 2;
+constexpr std::size_t kCoarsePatches = 64;
+constexpr int kCoarseMinInliers = 12;
+constexpr double kCoarseThresholdPx = 3.0; // its RANSAC threshold: a coarse position is good to ~0.1 level px
+
+// the gates of the coarse alignment, in full-size px: the shift 2^levels times the fine one, the precision looser
+RefineOptions coarseOptions(const RefineOptions &fine)
+{
+  RefineOptions o = fine;
+  const double scale = std::ldexp(1.0, kCoarseLevels);
+  o.maxShiftPx = fine.maxShiftPx * scale;
+  o.convergencePx = fine.convergencePx * scale;
+  o.maxPositionSigmaPx = fine.maxPositionSigmaPx * scale;
+  o.maxIterations = std::max(fine.maxIterations, 20);
+  return o;
+}
+
 } // namespace
 
 // names for logs
 std::string toString(FallbackReason reason) { return nameOf(reason); }
+
+// names for logs
+std::string toString(FramePath path) { return nameOf(path); }
+
+// names for logs
+std::string toString(DetectReason reason) { return nameOf(reason); }
 
 /*!
   What a SiftMatcher holds: its settings, the stages it runs, their per-frame buffers and the tracking state.
@@ -101,6 +130,16 @@ struct SiftMatcher::Impl
   //! \p given, when not null, holds the current image's keypoints and descriptors, not extracted again.
   void matchGray(const cv::Mat &gray, double conversionMs, Correspondences &out,
                  const ExtractedFeatures *given = nullptr);
+  //! Whether this frame may be followed, or why it is detected (m_stats.detectReason).
+  bool mayFollow(bool featuresGiven);
+  //! The followed attempt: candidates aligned, verified, gated; true when the frame counts as followed.
+  bool tryFollowed(const cv::Mat &gray);
+  //! The prediction of a followed frame from the verified history.
+  FollowPrediction followPrediction() const;
+  //! The coarse alignment of the first candidates; corrects \p prediction's homography when enough agree.
+  void correctCoarsely(FollowPrediction &prediction, const cv::Size &imageSize);
+  //! After a returned frame: the follower's memory, the next prediction's plane and the re-detection schedule.
+  void commitFollowing();
   //! Extraction (or \p given's copy), then tracked or full matching; a TooFewCorrespondences throw also
   //! resets the tracking state.
   void extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart,
@@ -128,6 +167,7 @@ struct SiftMatcher::Impl
   GuidedMatcher m_guidedMatcher;
   GeometricVerifier m_verifier;
   PatchRefiner m_refiner;
+  PatchFollower m_follower;
 
   std::shared_ptr<const Reference> m_reference;
 
@@ -151,6 +191,22 @@ struct SiftMatcher::Impl
   std::size_t m_lastInliers = 0;
   double m_lastPredictionErrorPx = 0.0; //!< of the previous frame, 0 when it had no prediction
   cv::Matx33d m_prediction;             //!< this frame's prediction (valid when m_stats.guidedAttempted)
+
+  // following state
+  RefineOptions m_coarseOptions;             //!< the coarse alignment's gates (wider basin, looser precision)
+  std::vector<cv::Point2d> m_coarseTargets;  //!< the coarse alignment's patches, reference px
+  std::vector<PatchGuess> m_coarseGuesses;   //!< their guesses
+  std::vector<RefinedPatch> m_coarseResults; //!< their alignments
+  std::vector<unsigned char> m_coarseMask;   //!< its RANSAC mask
+  std::vector<int> m_followIndex;            //!< per aligned patch of a followed attempt: its candidate number
+  std::vector<RefinedPatch> m_followAligned; //!< the aligned patches of a followed attempt
+  std::vector<cv::Point2f> m_planeRef;       //!< scratch of the per-point prediction's homography fit
+  std::vector<cv::Point2f> m_planeCur;
+  cv::Matx33d m_plane;                          //!< homography fitted to the last returned frame (per-point prediction)
+  bool m_hasPlane = false;                      //!< m_plane is valid
+  std::size_t m_detectedCount = 0;              //!< correspondences of the last detected frame (≤ follow.maxPatches)
+  int m_followedInRow = 0;                      //!< followed frames since the last detected one
+  DetectReason m_redetect = DetectReason::None; //!< set by a followed frame to have the next one detected
 };
 
 // the sub-objects validate their own options; px, py are checked here because normalization divides by them
@@ -162,7 +218,9 @@ SiftMatcher::Impl::Impl(const vpCameraParameters &cam, const SiftOptions &siftOp
     m_indexMatcher(matchOptions.ratio, matchOptions.mutualCheck, matchOptions.kdTreeChecks),
     m_guidedMatcher(matchOptions.ratio, matchOptions.mutualCheck, matchOptions.tracking.maxDescriptorDistance),
     m_verifier(matchOptions),
-    m_refiner(matchOptions.refine)
+    m_refiner(matchOptions.refine, kCoarseLevels),
+    m_follower(matchOptions.follow, matchOptions.refine.halfSizePx),
+    m_coarseOptions(coarseOptions(matchOptions.refine))
 {
   requirePositiveFocal(cam, "SiftMatcher");
 }
@@ -251,6 +309,7 @@ void SiftMatcher::Impl::setReference(std::shared_ptr<const Reference> reference)
   if (m_matchOptions.refine.enabled) {
     m_refiner.setReference(reference->grayImage()); // cannot throw: a Reference's image is non-empty CV_8UC1
   }
+  m_follower.setReference(reference->keypoints(), reference->imageSize());
   m_reference = std::move(reference);
   resetTracking();
 }
@@ -263,6 +322,10 @@ void SiftMatcher::Impl::resetTracking()
   m_history = 0;
   m_lastInliers = 0;
   m_lastPredictionErrorPx = 0.0;
+  m_follower.reset();
+  m_hasPlane = false;
+  m_followedInRow = 0;
+  m_redetect = DetectReason::None;
 }
 
 const MatchStats &SiftMatcher::lastStats() const { return m_impl->m_stats; }
@@ -341,9 +404,18 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
   m_stats = MatchStats();
   m_stats.referenceKeypoints = ref.size();
 
-  extractAndMatch(gray, conversionMs, tStart, given);
-  commitTracking(gray.size());
-  const bool refined = m_matchOptions.refine.enabled && refineMatches(gray);
+  bool refined = false;
+  if (mayFollow(given != nullptr) && tryFollowed(gray)) {
+    m_stats.extractMs = conversionMs;
+    refined = true; // the aligned patches are the refined correspondences
+    commitTracking(gray.size());
+  }
+  else {
+    extractAndMatch(gray, conversionMs, tStart, given);
+    commitTracking(gray.size());
+    refined = m_matchOptions.refine.enabled && refineMatches(gray);
+  }
+  commitFollowing();
 
   // fill a member buffer, then swap: the caller's vector is untouched if a conversion throws, and the two
   // allocations alternate between calls instead of a new one per call
@@ -356,6 +428,9 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
 void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart,
                                         const ExtractedFeatures *given)
 {
+  (void)tStart; // the extraction is timed from here: a rejected followed attempt ran before it
+  const auto tExtract = Clock::now();
+  m_stats.path = FramePath::Full;
   try {
     if (given) {
       m_curKeypoints.assign(given->keypoints.begin(), given->keypoints.end()); // reuses the buffers
@@ -364,7 +439,7 @@ void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs
     else {
       m_extractor.extract(gray, m_curKeypoints, m_curDescriptors);
     }
-    m_stats.extractMs = conversionMs + msBetween(tStart, Clock::now());
+    m_stats.extractMs = conversionMs + msBetween(tExtract, Clock::now());
     m_stats.keypoints = m_curKeypoints.size();
     requireAtLeast(m_stats.keypoints, static_cast<std::size_t>(m_matchOptions.minMatches),
                    "keypoints in current image");
@@ -380,6 +455,9 @@ void SiftMatcher::Impl::extractAndMatch(const cv::Mat &gray, double conversionMs
     }
     if (!m_stats.tracked) {
       matchFull();
+    }
+    else {
+      m_stats.path = FramePath::Guided;
     }
   }
   catch (const Exception &e) {
@@ -407,6 +485,199 @@ void SiftMatcher::Impl::fillCorrespondences(bool refined)
       m_corrBuffer.push_back(Correspondence{toSiftPoint(m_curKeypoints[static_cast<std::size_t>(ic)], m_cam),
                                             desired[static_cast<std::size_t>(ir)]});
     }
+  }
+}
+
+// following needs the refinement (it is the alignment), a model to verify with, an image to align in (not only
+// given features), a verified previous frame, and no re-detection scheduled by the last followed frame
+bool SiftMatcher::Impl::mayFollow(bool featuresGiven)
+{
+  const MatchOptions &o = m_matchOptions;
+  DetectReason reason = DetectReason::None;
+  if (!o.follow.enabled || !o.tracking.enabled || !o.refine.enabled || o.geometry == Geometry::None || featuresGiven) {
+    reason = DetectReason::Disabled;
+  }
+  else if (o.geometry == Geometry::Homography ? m_history == 0 : !m_hasPlane) {
+    reason = DetectReason::NoPrediction;
+  }
+  else {
+    reason = m_redetect;
+  }
+  m_stats.detectReason = reason;
+  return reason == DetectReason::None;
+}
+
+// a homography model: constant image velocity as the guided matcher predicts; otherwise each point by its last
+// motion, and the last frame's fitted plane for the rest
+FollowPrediction SiftMatcher::Impl::followPrediction() const
+{
+  FollowPrediction p;
+  if (m_matchOptions.geometry == Geometry::Homography) {
+    p.H = predictedModel();
+    p.M = p.H * m_H1.inv();
+  }
+  else {
+    p.H = m_plane;
+    p.perPoint = true;
+  }
+  return p;
+}
+
+// the first candidates aligned two levels up, whose homography (when enough agree) replaces the predicted one: a
+// prediction off by more than the fine alignment's basin (its maxShiftPx) is then still followed
+void SiftMatcher::Impl::correctCoarsely(FollowPrediction &prediction, const cv::Size &imageSize)
+{
+  m_follower.select(prediction, imageSize);
+  const std::size_t n = std::min(kCoarsePatches, m_follower.indices().size());
+  m_coarseTargets.assign(m_follower.targets().begin(), m_follower.targets().begin() + static_cast<std::ptrdiff_t>(n));
+  m_coarseGuesses.assign(m_follower.guesses().begin(), m_follower.guesses().begin() + static_cast<std::ptrdiff_t>(n));
+  m_refiner.refineAll(m_coarseTargets, m_coarseGuesses, m_coarseResults, kCoarseLevels, m_coarseOptions);
+  m_planeRef.clear();
+  m_planeCur.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (m_coarseResults[k].status == RefineStatus::Refined) {
+      m_planeRef.emplace_back(static_cast<float>(m_coarseTargets[k].x), static_cast<float>(m_coarseTargets[k].y));
+      m_planeCur.emplace_back(static_cast<float>(m_coarseResults[k].c.x), static_cast<float>(m_coarseResults[k].c.y));
+    }
+  }
+  m_stats.followCoarse = m_planeRef.size();
+  if (m_planeRef.size() < static_cast<std::size_t>(kCoarseMinInliers)) {
+    return;
+  }
+  std::vector<unsigned char> &mask = m_coarseMask;
+  const cv::Mat H = cv::findHomography(m_planeRef, m_planeCur, cv::RANSAC, kCoarseThresholdPx, mask);
+  const auto agreeing = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
+  if (H.empty() || agreeing < static_cast<std::size_t>(kCoarseMinInliers)) {
+    return;
+  }
+  prediction.H = cv::Matx33d(H);
+  prediction.M = prediction.H * m_H1.inv();
+  m_stats.followCoarseInliers = agreeing;
+}
+
+// candidates → alignment (its correlation and uncertainty gates) → the robust model → the tracking gates
+bool SiftMatcher::Impl::tryFollowed(const cv::Mat &gray)
+{
+  const TrackingOptions &t = m_matchOptions.tracking;
+  const auto t0 = Clock::now();
+  m_stats.followAttempted = true;
+  FollowPrediction prediction = followPrediction();
+  m_refiner.setCurrent(gray);
+  if (!prediction.perPoint) {
+    m_prediction = prediction.H; // what the prediction error is measured against: the motion model's
+    correctCoarsely(prediction, gray.size());
+  }
+  m_stats.followRetained = m_follower.select(prediction, gray.size());
+  m_stats.followCandidates = m_follower.indices().size();
+  m_refiner.refineAll(m_follower.targets(), m_follower.guesses(), m_refineResults);
+
+  // the aligned patches become this frame's keypoints; a match pairs keypoint k with its reference keypoint
+  const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();
+  const std::vector<int> &indices = m_follower.indices();
+  m_curKeypoints.clear();
+  m_matches.clear();
+  m_followAligned.clear();
+  m_followIndex.clear();
+  for (std::size_t k = 0; k < m_refineResults.size(); ++k) {
+    const RefinedPatch &patch = m_refineResults[k];
+    ++m_stats.refineStatus[static_cast<std::size_t>(patch.status)];
+    if (patch.status != RefineStatus::Refined) {
+      continue;
+    }
+    const cv::KeyPoint &kr = refKps[static_cast<std::size_t>(indices[k])];
+    const double det = patch.A(0, 0) * patch.A(1, 1) - patch.A(0, 1) * patch.A(1, 0);
+    const double turn = std::atan2(patch.A(1, 0) - patch.A(0, 1), patch.A(0, 0) + patch.A(1, 1)) * detail::kDegPerRad;
+    m_curKeypoints.emplace_back(cv::Point2f(static_cast<float>(patch.c.x), static_cast<float>(patch.c.y)),
+                                static_cast<float>(kr.size * std::sqrt(det)),
+                                static_cast<float>(std::fmod(kr.angle + turn + 360.0, 360.0)), kr.response, kr.octave);
+    m_matches.emplace_back(static_cast<int>(m_followAligned.size()), indices[k]);
+    m_followAligned.push_back(patch);
+    m_followIndex.push_back(static_cast<int>(k));
+  }
+  m_stats.followAligned = m_followAligned.size();
+  const auto t1 = Clock::now();
+  m_verifier.verify(m_curKeypoints, refKps, m_matches, m_model);
+  const auto t2 = Clock::now();
+  m_stats.followMs = msBetween(t0, t1);
+  m_stats.verifyMs += msBetween(t1, t2);
+  m_stats.followInliers = m_matches.size();
+
+  std::size_t retained = 0;
+  for (const auto &match : m_matches) {
+    retained +=
+        m_follower.wasFollowed(static_cast<std::size_t>(m_followIndex[static_cast<std::size_t>(match.first)])) ? 1 : 0;
+  }
+  const double inliers = static_cast<double>(m_stats.followInliers);
+  DetectReason reason = DetectReason::None;
+  if (m_model.empty() ||
+      m_stats.followInliers < static_cast<std::size_t>(std::max(m_matchOptions.minMatches, t.minInliers))) {
+    reason = DetectReason::TooFewAligned;
+  }
+  else if (static_cast<double>(retained) < t.minRetention * static_cast<double>(m_stats.followRetained)) {
+    reason = DetectReason::RetentionDrop;
+  }
+  else if (inliers < t.minInlierRatio * static_cast<double>(m_stats.followAligned)) {
+    reason = DetectReason::LowInlierRatio;
+  }
+  if (reason != DetectReason::None) {
+    m_stats.detectReason = reason;
+    m_stats.refineStatus.fill(0); // the detected frame's refinement counts its own
+    m_matches.clear();
+    m_model.release();
+    return false;
+  }
+  // the verified patches are the frame's refined correspondences, in match order
+  m_refinedPatches.clear();
+  for (const auto &match : m_matches) {
+    m_refinedPatches.push_back(m_followAligned[static_cast<std::size_t>(match.first)]);
+  }
+  m_stats.path = FramePath::Followed;
+  m_stats.keypoints = m_curKeypoints.size();
+  m_stats.rawMatches = m_stats.followAligned;
+  m_stats.ratioMatches = m_stats.followAligned;
+  m_stats.mutualMatches = m_stats.followAligned;
+  m_stats.inliers = m_stats.followInliers;
+  m_stats.refined = m_stats.followInliers;
+  m_stats.refineRejected = m_stats.followCandidates - m_stats.followAligned;
+  return true;
+}
+
+// the returned points for the next prediction; with per-point prediction also a plane through them for the rest;
+// the re-detection schedule from the count of this frame against the last detected one's
+void SiftMatcher::Impl::commitFollowing()
+{
+  const bool refined = !m_refinedPatches.empty();
+  m_follower.commit(m_matches, m_refinedPatches);
+  m_hasPlane = false;
+  if (m_matchOptions.geometry == Geometry::Fundamental && refined && m_matches.size() >= 4) {
+    const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();
+    m_planeRef.clear();
+    m_planeCur.clear();
+    for (std::size_t k = 0; k < m_matches.size(); ++k) {
+      m_planeRef.push_back(refKps[static_cast<std::size_t>(m_matches[k].second)].pt);
+      m_planeCur.emplace_back(static_cast<float>(m_refinedPatches[k].c.x), static_cast<float>(m_refinedPatches[k].c.y));
+    }
+    const cv::Mat H = cv::findHomography(m_planeRef, m_planeCur, 0); // least squares: a predictor, not a check
+    if (!H.empty()) {
+      m_plane = cv::Matx33d(H);
+      m_hasPlane = true;
+    }
+  }
+
+  const FollowOptions &f = m_matchOptions.follow;
+  const std::size_t returned = m_matches.size();
+  m_redetect = DetectReason::None;
+  if (m_stats.path != FramePath::Followed) {
+    m_detectedCount = std::min(returned, static_cast<std::size_t>(f.maxPatches));
+    m_followedInRow = 0;
+    return;
+  }
+  ++m_followedInRow;
+  if (static_cast<double>(returned) < f.redetectFraction * static_cast<double>(m_detectedCount)) {
+    m_redetect = DetectReason::RedetectCount;
+  }
+  else if (f.redetectPeriod > 0 && m_followedInRow >= f.redetectPeriod) {
+    m_redetect = DetectReason::RedetectPeriod;
   }
 }
 
@@ -540,7 +811,7 @@ void SiftMatcher::Impl::commitTracking(const cv::Size &imageSize)
   }
   const cv::Matx33d H(m_model);
   m_lastPredictionErrorPx = 0.0;
-  if (m_stats.guidedAttempted) {
+  if (m_stats.guidedAttempted || m_stats.followAttempted) {
     m_stats.predictionErrorPx = modelDistancePx(H, m_prediction, imageSize);
     m_lastPredictionErrorPx = m_stats.predictionErrorPx;
   }

@@ -18,7 +18,7 @@ namespace siftvs::experiments
 namespace
 {
 
-constexpr int kColumns = 31;
+constexpr int kColumns = 32;
 
 // the cells of one CSV line
 std::vector<std::string> cells(const std::string &line)
@@ -57,6 +57,7 @@ TEST(CsvLog, RowsHaveTheDocumentedColumns)
     r.error = &error;
     r.observation.inliers = 120;
     r.observation.tracked = true;
+    r.observation.path = "followed";
     r.twist[0] = 0.01;
     r.hasGroundTruth = true;
     r.translation = {0.02, 0.0, -0.03};
@@ -76,11 +77,13 @@ TEST(CsvLog, RowsHaveTheDocumentedColumns)
   EXPECT_EQ(header[0], "iteration");
   EXPECT_EQ(header[5], "tracked");
   EXPECT_EQ(header[19], "tx_mm");
-  EXPECT_EQ(header.back(), "t_control_ms");
+  EXPECT_EQ(header[header.size() - 2], "t_control_ms");
+  EXPECT_EQ(header.back(), "path");
   const std::vector<std::string> first = cells(text[1]);
   ASSERT_EQ(first.size(), static_cast<std::size_t>(kColumns));
   EXPECT_EQ(first[4], "120");
   EXPECT_EQ(first[5], "1");
+  EXPECT_EQ(first.back(), "followed");
   EXPECT_EQ(std::stod(first[6]), 1.0); // |e| of four 0.5s
   EXPECT_EQ(first[10], "0.5");
   EXPECT_TRUE(first[11].empty() && first[12].empty()); // e5, e6

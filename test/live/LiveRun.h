@@ -75,7 +75,10 @@ inline std::vector<std::map<std::string, double>> readCsv(const std::filesystem:
     const std::vector<std::string> cells = split(line);
     std::map<std::string, double> row;
     for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) {
-      row[header[i]] = cells[i].empty() ? std::nan("") : std::stod(cells[i]);
+      // a word (the path column) reads as NaN, as an empty cell does; rows of words: readCsvWords()
+      char *end = nullptr;
+      const double value = std::strtod(cells[i].c_str(), &end);
+      row[header[i]] = cells[i].empty() || *end != '\0' ? std::nan("") : value;
     }
     rows.push_back(std::move(row));
   }

@@ -54,6 +54,12 @@ TEST(LiveSequence, TheDryRunsTwistPointsBackToTheReferenceAndShrinks)
   EXPECT_NE(readText(d / "out.txt").find("ended after 10 frames"), std::string::npos) << readText(d / "out.txt");
   const auto rows = readCsv(d / "log.csv");
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(kFrames));
+  // the rates a user sees: frames per second at the end, and per frame in the log with the path it took
+  EXPECT_NE(readText(d / "out.txt").find("frames per second"), std::string::npos) << readText(d / "out.txt");
+  EXPECT_NE(readText(d / "log.csv").find(",followed,"), std::string::npos) << readText(d / "log.csv");
+  for (const auto &r : rows) {
+    EXPECT_GT(r.at("rate_hz"), 0.0);
+  }
 
   double previous = INFINITY;
   for (int k = 0; k < kFrames; ++k) {

@@ -21,6 +21,10 @@ siftvs_add_gtest(test_perception_tracking
   SOURCES test_tracking.cpp
   LIBS siftvs_perception_testing
   PROPERTIES LABELS perception)
+siftvs_add_gtest(test_perception_following
+  SOURCES test_following.cpp
+  LIBS siftvs_perception_testing siftvs::experiments
+  PROPERTIES LABELS perception)
 find_package(Threads REQUIRED)
 siftvs_add_gtest(test_perception_reference
   SOURCES test_reference.cpp

@@ -54,7 +54,20 @@ WarpedPair makePair(const cv::Size &imageSize, const cv::Matx33d &H, std::uint64
 // one texture, one crop, one warp per homography; the texture is twice the image size, so no border enters
 WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Matx33d> &Hs, std::uint64_t seed)
 {
-  const cv::Mat texture = makeTexture(cv::Size(2 * imageSize.width, 2 * imageSize.height), seed);
+  const cv::Mat texture = sequenceTexture(imageSize, seed);
+  return makeSequence(imageSize, Hs, texture, texture);
+}
+
+// the texture of makeSequence(): twice the image size
+cv::Mat sequenceTexture(const cv::Size &imageSize, std::uint64_t seed)
+{
+  return makeTexture(cv::Size(2 * imageSize.width, 2 * imageSize.height), seed);
+}
+
+// the reference cropped from one texture, the frames warped from another of the same size
+WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Matx33d> &Hs, const cv::Mat &texture,
+                            const cv::Mat &currentTexture)
+{
   const int ox = imageSize.width / 2;
   const int oy = imageSize.height / 2;
   WarpedSequence seq;
@@ -62,7 +75,7 @@ WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Mat
   const cv::Matx33d crop(1, 0, -ox, 0, 1, -oy, 0, 0, 1);
   for (const cv::Matx33d &H : Hs) {
     cv::Mat frame;
-    cv::warpPerspective(texture, frame, cv::Mat(H * crop), imageSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    cv::warpPerspective(currentTexture, frame, cv::Mat(H * crop), imageSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
     seq.frames.push_back(frame);
     seq.H.push_back(H);
   }

@@ -44,6 +44,14 @@ WarpedPair makePair(const cv::Size &imageSize, const cv::Matx33d &H, std::uint64
 
 //! As makePair() for every homography of \p Hs, from one texture (the reference is the same crop).
 WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Matx33d> &Hs, std::uint64_t seed = 7);
+//! The texture makeSequence() crops and warps for \p imageSize (twice its size).
+cv::Mat sequenceTexture(const cv::Size &imageSize, std::uint64_t seed = 7);
+/*!
+  As makeSequence(), with the reference cropped from \p texture and the frames warped from \p currentTexture (the
+  same size: e.g. \p texture perturbed, so that the target no longer looks like its reference).
+*/
+WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Matx33d> &Hs, const cv::Mat &texture,
+                            const cv::Mat &currentTexture);
 
 //! Homography translating content by (dx, dy) pixels.
 cv::Matx33d translation(double dx, double dy);

@@ -58,6 +58,7 @@ struct FrameResult
   std::vector<std::pair<int, int>> matches;
   bool tracked = false;
   FallbackReason fallback = FallbackReason::None;
+  FramePath path = FramePath::Full;
 };
 
 // runs a matcher over a sequence
@@ -70,6 +71,7 @@ std::vector<FrameResult> runSequence(SiftMatcher &matcher, const WarpedSequence 
     r.matches = matcher.lastMatches();
     r.tracked = matcher.lastStats().tracked;
     r.fallback = matcher.lastStats().fallback;
+    r.path = matcher.lastStats().path;
     results.push_back(r);
   }
   return results;
@@ -82,6 +84,7 @@ void expectSameResults(const std::vector<FrameResult> &a, const std::vector<Fram
   for (std::size_t k = 0; k < a.size(); ++k) {
     EXPECT_EQ(a[k].tracked, b[k].tracked) << "frame " << k;
     EXPECT_EQ(a[k].fallback, b[k].fallback) << "frame " << k;
+    EXPECT_EQ(a[k].path, b[k].path) << "frame " << k;
     EXPECT_EQ(a[k].matches, b[k].matches) << "frame " << k;
     ASSERT_EQ(a[k].correspondences.size(), b[k].correspondences.size()) << "frame " << k;
     for (std::size_t i = 0; i < a[k].correspondences.size(); ++i) {
@@ -190,41 +193,43 @@ TEST(PerceptionReference, MatchersShareTheObjectAndCheckCompatibility)
   EXPECT_EQ(b.reference(), kept);
 }
 
-// one reference, two matchers in two threads at once: each gives what one matcher alone gives
+// one reference, two matchers in two threads at once: each gives what one matcher alone gives, with guided
+// matching (the shared KD-tree and descriptors) and with following (each matcher's own alignment state)
 TEST(PerceptionReference, TwoThreadsSharingOneReferenceMatchLikeOneAlone)
 {
   const WarpedSequence seq = smoothSequence();
   const std::shared_ptr<const Reference> ref = Reference::create(seq.reference, cameraFor(kImage));
-  SiftMatcher alone(ref);
-  const std::vector<FrameResult> expected = runSequence(alone, seq);
-  int tracked = 0;
-  for (const FrameResult &r : expected) {
-    tracked += r.tracked ? 1 : 0;
-  }
-  EXPECT_GE(tracked, 5); // the shared KD-tree, guided matching and verification all run concurrently
+  MatchOptions guided;
+  guided.follow.enabled = false;
+  for (const auto &[options, path] :
+       {std::pair(guided, FramePath::Guided), std::pair(MatchOptions(), FramePath::Followed)}) {
+    SCOPED_TRACE(toString(path));
+    SiftMatcher alone(ref, options);
+    const std::vector<FrameResult> expected = runSequence(alone, seq);
+    int predicted = 0;
+    for (const FrameResult &r : expected) {
+      predicted += r.path == path ? 1 : 0;
+    }
+    EXPECT_GE(predicted, 5); // the frames of that path run concurrently below
 
-  constexpr int kRepeats = 3; // more overlap between the threads' frames
-  std::vector<std::vector<FrameResult>> results(2 * kRepeats);
-  std::thread first([&] {
-    SiftMatcher m(ref);
-    for (int k = 0; k < kRepeats; ++k) {
-      m.resetTracking();
-      results[static_cast<std::size_t>(k)] = runSequence(m, seq);
+    constexpr int kRepeats = 3; // more overlap between the threads' frames
+    std::vector<std::vector<FrameResult>> results(2 * kRepeats);
+    const auto runRepeats = [&](std::size_t first) {
+      SiftMatcher m(ref, options);
+      for (std::size_t k = 0; k < kRepeats; ++k) {
+        m.resetTracking();
+        results[first + k] = runSequence(m, seq);
+      }
+    };
+    std::thread first(runRepeats, 0);
+    std::thread second(runRepeats, kRepeats);
+    first.join();
+    second.join();
+    for (const auto &r : results) {
+      expectSameResults(expected, r);
     }
-  });
-  std::thread second([&] {
-    SiftMatcher m(ref);
-    for (int k = 0; k < kRepeats; ++k) {
-      m.resetTracking();
-      results[static_cast<std::size_t>(kRepeats + k)] = runSequence(m, seq);
-    }
-  });
-  first.join();
-  second.join();
-  for (const auto &r : results) {
-    expectSameResults(expected, r);
   }
-  EXPECT_EQ(ref.use_count(), 2); // ref and alone: the threads' matchers released theirs
+  EXPECT_EQ(ref.use_count(), 1); // ref alone: every matcher released its share
 }
 
 } // namespace

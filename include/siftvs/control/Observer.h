@@ -40,9 +40,11 @@ struct ObservationStats
   std::size_t keypoints = 0; //!< keypoints found in the current image (0 where not applicable)
   std::size_t matches = 0;   //!< candidate matches before geometric verification
   std::size_t inliers = 0;   //!< correspondences returned (after verification)
-  bool tracked = false;      //!< true when the matches were predicted from the last frame (guided matching)
+  bool tracked = false;      //!< true when the matches were predicted from the last frame (followed or guided)
   const char *note = "";     //!< why a frame was not tracked ("" when it was, or when tracking is off); static text
-  StageTimes times;          //!< render, extract, match and verify filled; features and control left 0
+  //! how the matches were found: "followed" (aligned, no detection), "guided", "full", or "" (not applicable); static
+  const char *path = "";
+  StageTimes times; //!< render, extract, match and verify filled; features and control left 0
 };
 
 /*!

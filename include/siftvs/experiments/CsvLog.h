@@ -18,7 +18,8 @@ namespace siftvs::experiments
 
   Columns (docs/figures.md): iteration, time_s, keypoints, matches, inliers, tracked,
   feature_error_norm, e1..e6, vx, vy, vz, wx, wy, wz, tx_mm, ty_mm, tz_mm, rx_deg, ry_deg, rz_deg,
-  t_render_ms, t_extract_ms, t_match_ms, t_verify_ms, t_features_ms, t_control_ms. e1..e6 are empty
+  t_render_ms, t_extract_ms, t_match_ms, t_verify_ms, t_features_ms, t_control_ms, path (how the
+  observation's matches were found: followed, guided, full; empty where not applicable). e1..e6 are empty
   where the error has fewer rows, or more than six (point IBVS); the pose columns (ground truth:
   camera in the desired camera frame, translation and theta u) are empty without ground truth. The
   last row is the final state (pose only) when the last command moved the camera.

@@ -200,6 +200,61 @@ struct RefineOptions
     give 0.005–0.02 px, so the default only drops noise-dominated patches.
   */
   double maxPositionSigmaPx = 0.2;
+  /*!
+    Pyramid levels beyond full size, in [0, 4] (added): a patch whose guess scales it by s = sqrt(det A) is
+    aligned with the reference halved round(−log2 s) times (s < 1) or the current image halved round(log2 s)
+    times (s > 1), at most this many, so that its samples stay near one current pixel apart. Nothing changes
+    for s ∈ [0.71, 1.41); 2 covers the ×3 zoom either way that a followed sequence may go through.
+  */
+  int scaleLevels = 2;
+};
+
+/*!
+  \brief Following by alignment (docs/perception.md, "Following by alignment"): after a verified frame, the
+  next frame's correspondences come from aligning reference patches at their predicted positions, with no SIFT
+  detection on that frame.
+
+  Every reference keypoint predicted inside the current image with a margin is a candidate (not only the ones
+  matched last time, so the set grows back as the view changes), taken in a fixed order that spreads them over
+  the reference image (the strongest keypoint of each cell of a grid first, then the second of each, …) up to
+  #maxPatches. A patch aligned on the previous frame is predicted from there (its position and local map moved by
+  the predicted frame-to-frame motion); any other from the predicted model. Geometry::Homography predicts with
+  constant image velocity as TrackingOptions::constantVelocity; Geometry::Fundamental moves each followed point
+  by its last motion, and the others through a homography fitted to the last frame's correspondences.
+  Each patch is aligned by the photometric refinement (RefineOptions, its correlation and uncertainty gates
+  included), then the aligned positions are verified by the robust model (MatchOptions::geometry) and the frame is
+  accepted only with the tracking gates: at least max(minMatches, tracking.minInliers) inliers, at least
+  tracking.minRetention of the previous frame's correspondences that were candidates again, and at least
+  tracking.minInlierRatio of the aligned patches verified. Otherwise the same frame is detected and matched as
+  when following is off (MatchStats::detectReason says why). Needs refine.enabled.
+*/
+struct FollowOptions
+{
+  //! false: every frame is detected (MatchStats::detectReason = DetectReason::Disabled); also with tracking.enabled false
+  bool enabled = true;
+  int maxPatches = 400; //!< candidates aligned per followed frame, >= 1; cost grows linearly with it
+  /*!
+    Smallest distance of a candidate's predicted position from the image border, current px, >= 0, added to the
+    patch's own predicted half extent: a patch that may leave the image is not tried (after the coarse
+    correction the prediction is good to a fraction of a pixel).
+  */
+  double marginPx = 1.0;
+  /*!
+    Re-detect on the next frame when a followed frame returns fewer than this fraction of the correspondences
+    of the last detected frame (at most #maxPatches), in [0, 1]: the view has changed enough that detection may
+    find what the prediction no longer reaches.
+  */
+  double redetectFraction = 0.5;
+  /*!
+    Also re-detect after this many followed frames in a row, >= 0 (0: never on a period). Following needs no
+    fresh detection to stay accurate (each patch is aligned to the reference itself, so nothing drifts).
+  */
+  int redetectPeriod = 0;
+  /*!
+    Cell side of the grid that orders the candidates, reference px, > 0: 640×480 has 48 cells of 80 px, so the
+    first 48 candidates cover the whole reference.
+  */
+  double orderCellPx = 80.0;
 };
 
 /*!
@@ -265,12 +320,13 @@ struct MatchOptions
   Estimator estimator = Estimator::UsacFast;
   TrackingOptions tracking; //!< guided matching on tracked frames
   RefineOptions refine;     //!< photometric refinement of the verified correspondences
+  FollowOptions follow;     //!< following by alignment, without detection, after a verified frame
 };
 
 //! Checks every field of \p options; \throw siftvs::Exception (InvalidArgument) naming the first bad field.
 void validate(const SiftOptions &options);
 
-//! Checks every field of \p options (tracking and refine included); \throw siftvs::Exception (InvalidArgument) naming the first bad field.
+//! Checks every field of \p options (tracking, refine and follow included); \throw siftvs::Exception (InvalidArgument) naming the first bad field.
 void validate(const MatchOptions &options);
 
 //! Checks every field of \p options; \throw siftvs::Exception (InvalidArgument) naming the first bad field.

@@ -48,12 +48,42 @@ enum class FallbackReason
 //! Name of a fallback reason ("none", "disabled", "no-prediction", "too-few-tracked", "inlier-drop", "low-inlier-ratio").
 std::string toString(FallbackReason reason);
 
+//! \brief How a frame's correspondences were found (MatchStats::path).
+enum class FramePath
+{
+  Followed, //!< reference patches aligned at their predicted positions, no SIFT detection (FollowOptions)
+  Guided,   //!< SIFT detection, then guided matching around the predicted positions (TrackingOptions)
+  Full      //!< SIFT detection, then matching against the whole reference
+};
+
+//! Name of a frame path ("followed", "guided", "full").
+std::string toString(FramePath path);
+
+//! \brief Why a frame was detected instead of followed (MatchStats::detectReason).
+enum class DetectReason
+{
+  None,           //!< not detected: the frame was followed
+  Disabled,       //!< following is off (FollowOptions::enabled, refine.enabled, Geometry::None) or features were given
+  NoPrediction,   //!< no verified previous frame: the first after setReference(), resetTracking() or a failure
+  RedetectCount,  //!< the previous followed frame returned < follow.redetectFraction of the last detected one's
+  RedetectPeriod, //!< follow.redetectPeriod followed frames in a row
+  TooFewAligned,  //!< the followed attempt verified fewer than max(minMatches, tracking.minInliers)
+  RetentionDrop,  //!< ... fewer than tracking.minRetention of the previous frame's points that were candidates again
+  LowInlierRatio, //!< ... fewer than tracking.minInlierRatio of its aligned patches fit the verified model
+};
+
+//! Name of a detect reason ("none", "disabled", "no-prediction", "redetect-count", "redetect-period",
+//! "too-few-aligned", "retention-drop", "low-inlier-ratio").
+std::string toString(DetectReason reason);
+
 /*!
   \brief What the last SiftMatcher::match() call did; also filled when it threw TooFewCorrespondences.
 
-  The count fields describe the matching whose correspondences were returned (or that failed): guided
-  matching on a tracked frame, full matching otherwise. The tracked* fields describe the guided attempt
-  whenever one was made, so a fallback frame shows both. Times are wall-clock ms of disjoint stages.
+  The count fields describe the matching whose correspondences were returned (or that failed): the alignment
+  on a followed frame (keypoints = the aligned patches, currentKeypoints(); raw, ratio and mutual matches = the
+  same), guided matching on a tracked frame, full matching otherwise. The follow* fields describe the followed
+  attempt and the tracked* fields the guided one whenever it was made, so a fallback frame shows them all. Times
+  are wall-clock ms of disjoint stages.
 */
 struct MatchStats
 {
@@ -68,6 +98,22 @@ struct MatchStats
     some: then #refined)
   */
   std::size_t inliers = 0;
+
+  FramePath path = FramePath::Full;               //!< how the returned correspondences were found
+  DetectReason detectReason = DetectReason::None; //!< why the frame was detected (None when followed)
+  bool followAttempted = false;                   //!< alignment at predicted positions ran (followed, or rejected)
+  /*!
+    Homography model: of the first 64 candidates aligned two pyramid levels up (a basin 4× wider), those accepted
+    (followCoarse) and those agreeing on the homography that then replaced the prediction (followCoarseInliers;
+    0 when fewer than 12 agreed and the prediction was kept).
+  */
+  std::size_t followCoarse = 0;
+  std::size_t followCoarseInliers = 0; //!< see followCoarse
+  std::size_t followCandidates = 0;    //!< reference patches predicted inside the image and aligned (≤ maxPatches)
+  std::size_t followRetained = 0;      //!< ... of them returned by the previous frame (the retention gate's base)
+  std::size_t followAligned = 0;       //!< ... accepted by the alignment's gates (RefineStatus::Refined)
+  std::size_t followInliers = 0;       //!< ... verified by the robust model
+  double followMs = 0.0; //!< the followed attempt's candidates and alignment, ms (its verification: verifyMs)
 
   bool tracked = false;                           //!< true: guided matching was accepted for this frame
   FallbackReason fallback = FallbackReason::None; //!< why the frame was fully matched (None when tracked)
@@ -254,6 +300,34 @@ control::ObservationStats observationStats(const MatchStats &stats);
 
 } // namespace siftvs::perception
 
+
+//! The names of FramePath, for logs.
+template <>
+struct siftvs::EnumNames<siftvs::perception::FramePath>
+{
+  using E = siftvs::perception::FramePath;          //!< the enum named
+  static constexpr const char *what = "frame path"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 3> table = {
+      {{E::Followed, "followed"}, {E::Guided, "guided"}, {E::Full, "full"}}};
+};
+
+//! The names of DetectReason, for logs.
+template <>
+struct siftvs::EnumNames<siftvs::perception::DetectReason>
+{
+  using E = siftvs::perception::DetectReason;          //!< the enum named
+  static constexpr const char *what = "detect reason"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 8> table = {{{E::None, "none"},
+                                                        {E::Disabled, "disabled"},
+                                                        {E::NoPrediction, "no-prediction"},
+                                                        {E::RedetectCount, "redetect-count"},
+                                                        {E::RedetectPeriod, "redetect-period"},
+                                                        {E::TooFewAligned, "too-few-aligned"},
+                                                        {E::RetentionDrop, "retention-drop"},
+                                                        {E::LowInlierRatio, "low-inlier-ratio"}}};
+};
 
 //! The names of FallbackReason, for logs.
 template <>

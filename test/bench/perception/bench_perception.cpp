@@ -298,7 +298,7 @@ void BM_Default(benchmark::State &state, Part part)
         firstTimes.push_back(ms);
         firstCpu.push_back(cpu);
       }
-      else if (s.tracked) {
+      else if (s.path != FramePath::Full) { // followed or guided: predicted from the last frame
         tracked.push_back(ms);
         trackedCpu.push_back(cpu);
       }
