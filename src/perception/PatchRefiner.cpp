@@ -765,7 +765,8 @@ const cv::Mat &PatchRefiner::referencePlanes() const { return m_reference.empty(
 
 const cv::Mat &PatchRefiner::currentImage() const { return m_currentLevels == 0 ? kNoImage : m_current[0]; }
 
-// round(∓log2 s) for the image that samples the patch more finely, clamped to the levels there are
+// the reference round(−log2 s) levels up when the current image shows the patch smaller, clamped to the levels there
+// are; an enlarged patch stays on the full-size current image (the class says why)
 std::pair<int, int> PatchRefiner::levelsFor(const cv::Matx22d &A) const
 {
   const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
@@ -773,11 +774,11 @@ std::pair<int, int> PatchRefiner::levelsFor(const cv::Matx22d &A) const
     return {0, 0};
   }
   const double octaves = 0.5 * std::log2(det); // log2 s, s = sqrt(det A)
-  const int k = static_cast<int>(std::lround(std::min(std::abs(octaves), 8.0)));
-  if (octaves < 0.0) {
-    return {std::min({k, m_options.scaleLevels, static_cast<int>(m_reference.size()) - 1}), 0};
+  if (octaves >= 0.0) {
+    return {0, 0};
   }
-  return {0, std::min(k, m_options.scaleLevels)};
+  const int k = static_cast<int>(std::lround(std::min(-octaves, 8.0)));
+  return {std::min({k, m_options.scaleLevels, static_cast<int>(m_reference.size()) - 1}), 0};
 }
 
 // each level up to level \p coarser at least and by \p coarser at most: a patch the scale already moved up is not

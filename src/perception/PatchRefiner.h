@@ -114,14 +114,16 @@ SiftPoint refinedSiftPoint(const RefinedPatch &patch, const SiftPoint &desired, 
   corners within maxIterations); |sqrt(det A / det A0) − 1| > maxScaleChange; ZNCC < minCorrelation; g <= 0
   (after the correlation, whose sign g shares); predicted position standard deviation > maxPositionSigmaPx.
 
-  Scale levels (RefineOptions::scaleLevels): a patch whose guess scales by s = sqrt(det A0) far from 1 is
-  aligned between pyramid levels (cv::pyrDown, so a level-k pixel x_k is the full-size x_0 = 2^k·x_k): the
-  reference at level l = round(−log2 s) when s < 1 (the current image shows the patch smaller, so the full-size
-  reference holds detail the current image has lost), or the current image at level m = round(log2 s) when
-  s > 1 (a 17 px patch would otherwise spread over 3×17 current pixels and sample them sparsely), each clamped
-  to scaleLevels. The alignment then runs on the levels with c/2^m, A·2^l/2^m, and its pixel thresholds and
-  results are converted so that every option and every field stays in full-size current pixels. For
-  s ∈ [2^−½, 2^½) both levels are 0 and nothing changes.
+  Scale levels (RefineOptions::scaleLevels): a patch whose guess shrinks it by s = sqrt(det A0) < 2^−½ is
+  aligned with the reference at pyramid level l = round(−log2 s) (cv::pyrDown, so a level-k pixel x_k is the
+  full-size x_0 = 2^k·x_k), clamped to scaleLevels: the full-size reference holds detail the current image has
+  lost, which the gain-and-affine model cannot explain (measured at 1/2.5: 812 of 823 patches aligned, median
+  0.017 px, against 757 and 0.041 px on the full-size reference). An enlarged patch (s > 1) stays on the
+  full-size current image: a magnified image is smooth, so sampling it every s pixels loses nothing, while its
+  pyramid would add a blur the reference does not have (measured at ×2.5: median 0.0065 px at full size against
+  0.055 px on the current image's level 1). The coarse alignment (refineAll() with `coarser` > 0) raises both
+  images. Alignment on levels (l, m) runs with c/2^m and A·2^l/2^m, and its pixel thresholds and results are
+  converted so that every option and every field stays in full-size current pixels.
 
   No heap allocation per patch, nor per frame once the image sizes and the thread count are stable (member
   buffers). refineAll() spreads patches over OpenCV's threads; one object is not safe to call from several

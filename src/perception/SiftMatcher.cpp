@@ -84,7 +84,8 @@ constexpr std::size_t kCoarsePatches = 64;
 constexpr int kCoarseMinInliers = 12;
 constexpr double kCoarseThresholdPx = 3.0; // its RANSAC threshold: a coarse position is good to ~0.1 level px
 
-// the gates of the coarse alignment, in full-size px: the shift 2^levels times the fine one, the precision looser
+// the gates of the coarse alignment, in full-size px: the shift 2^levels times the fine one, the precision looser,
+// the flatness test the fine one's per level px
 RefineOptions coarseOptions(const RefineOptions &fine)
 {
   RefineOptions o = fine;
@@ -93,6 +94,7 @@ RefineOptions coarseOptions(const RefineOptions &fine)
   o.convergencePx = fine.convergencePx * scale;
   o.maxPositionSigmaPx = fine.maxPositionSigmaPx * scale;
   o.maxIterations = std::max(fine.maxIterations, 20);
+  o.minGradient = fine.minGradient / scale; // the fine gate per level px: fine texture has averaged out up there
   return o;
 }
 

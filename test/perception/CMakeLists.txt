@@ -21,6 +21,10 @@ siftvs_add_gtest(test_perception_tracking
   SOURCES test_tracking.cpp
   LIBS siftvs_perception_testing
   PROPERTIES LABELS perception)
+siftvs_add_gtest(test_patch_follower
+  SOURCES test_patch_follower.cpp
+  LIBS siftvs_perception_internal
+  PROPERTIES LABELS perception)
 siftvs_add_gtest(test_perception_following
   SOURCES test_following.cpp
   LIBS siftvs_perception_testing siftvs::experiments

@@ -338,8 +338,9 @@ TEST(SiftMatcherFollowing, ZoomOf2Point5StaysFollowed)
     EXPECT_GE(followed, kFrames / 2);
     const std::vector<RefinedPatch> &patches = lastRefinedPatches(m);
     ASSERT_FALSE(patches.empty());
-    const int level = end > 1.0 ? patches.front().currentLevel : patches.front().referenceLevel;
-    EXPECT_EQ(level, 1) << "×2.5 is 1.3 octaves: one level";
+    // zoomed out by 2.5 (1.3 octaves) the reference's level 1; zoomed in, the full-size images
+    EXPECT_EQ(patches.front().referenceLevel, end > 1.0 ? 0 : 1);
+    EXPECT_EQ(patches.front().currentLevel, 0);
   }
 }
 

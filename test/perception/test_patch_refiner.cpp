@@ -480,6 +480,101 @@ TEST(PatchRefiner, RecoversAffineWarpGainAndBias)
   EXPECT_LT(median(eBias), kMaxBiasError);
 }
 
+// zooms of ×2.5 and 1/2.5, within the 1:1 affine case's position tolerance (full-size current px): zoomed out, the
+// reference's level 1 aligns more patches, more precisely, than the full-size reference; zoomed in, both images
+// stay at full size (the current image's level 1 was measured 8× less precise: its blur is not in the reference)
+TEST(PatchRefiner, ScaleLevelsAlignZoomsOf2Point5BothWays)
+{
+  for (const double zoom : {2.5, 1.0 / 2.5}) {
+    SCOPED_TRACE("zoom " + std::to_string(zoom));
+    const cv::Mat ref = smoothTexture(kLargeImage, 41); // full contrast: zooming in by 2.5 divides gradients by 2.5
+    const cv::Matx23d M = affineAbout(kLargeImage, 20.0, zoom, 0.0, cv::Point2d(2.2, -1.4));
+    std::vector<double> errors[2]; // with the levels (default), and without (scaleLevels 0)
+    std::size_t accepted[2] = {0, 0};
+    std::size_t total = 0;
+    for (const int levels : {2, 0}) {
+      RefineOptions options;
+      options.scaleLevels = levels;
+      PatchRefiner refiner(options);
+      refiner.setReference(ref);
+      refiner.setCurrent(warpRelit(ref, M, 1.0, 0.0, 0.0, 0));
+      cv::RNG rng(5);
+      total = 0;
+      const int slot = levels == 0 ? 1 : 0;
+      for (const cv::Point2d &xr : pointsInside(siftKeypoints(ref), M, kLargeImage, 40.0)) {
+        ++total;
+        RefinedPatch out;
+        const PatchGuess guess = offGuess(M, xr, 0.5, 1.02, 2.0, rng);
+        if (levels > 0) {
+          EXPECT_EQ(refiner.levelsFor(guess.A), zoom > 1.0 ? std::make_pair(0, 0) : std::make_pair(1, 0));
+        }
+        if (!refiner.refine(xr, guess, out)) {
+          continue;
+        }
+        ++accepted[slot];
+        errors[slot].push_back(cv::norm(out.c - applyAffine(M, xr)));
+        if (levels > 0) {
+          EXPECT_EQ(out.currentLevel, 0);
+          EXPECT_EQ(out.referenceLevel, zoom > 1.0 ? 0 : 1);
+        }
+      }
+    }
+    std::cout << "[measured] zoom " << zoom << ": " << total << " patches; with levels " << accepted[0]
+              << " aligned, median " << median(errors[0]) << " px, 90 % " << quantile(errors[0], 0.9)
+              << " px; without " << accepted[1] << " aligned, median " << median(errors[1]) << " px" << std::endl;
+    EXPECT_GT(total, 20u);
+    EXPECT_GE(static_cast<double>(accepted[0]), kMinRefinedFraction * static_cast<double>(total));
+    EXPECT_LT(median(errors[0]), kMaxPositionErrorPx);
+    if (zoom < 1.0) {
+      EXPECT_GT(accepted[0], accepted[1]);
+      EXPECT_LT(median(errors[0]), median(errors[1]));
+    }
+  }
+}
+
+// the coarse alignment two levels up: a guess 7 px off is beyond the fine alignment's basin (maxShiftPx 3), within
+// the coarse one's (its shift bound 4× the fine one), and lands within a fraction of a pixel
+TEST(PatchRefiner, CoarseLevelsWidenTheBasin)
+{
+  const cv::Mat ref = compressedTexture(kLargeImage, 43);
+  const cv::Matx23d M = affineAbout(kLargeImage, 5.0, 1.05, 0.0, cv::Point2d(1.0, 0.5));
+  PatchRefiner refiner(RefineOptions(), 2);
+  refiner.setReference(ref);
+  refiner.setCurrent(warpRelit(ref, M, 1.0, 0.0, 0.0, 0));
+  cv::RNG rng(9);
+  std::vector<cv::Point2d> xr;
+  std::vector<PatchGuess> guesses;
+  for (const cv::Point2d &p : pointsInside(siftKeypoints(ref), M, kLargeImage, 60.0)) {
+    xr.push_back(p);
+    guesses.push_back(offGuess(M, p, 7.0, 1.0, 0.0, rng));
+  }
+  ASSERT_GT(xr.size(), 20u);
+  RefineOptions coarse;
+  coarse.maxShiftPx = 12.0;
+  coarse.convergencePx = 0.02;
+  coarse.maxPositionSigmaPx = 0.8;
+  coarse.maxIterations = 20;
+  coarse.minGradient = 0.5; // per full-size px: the fine gate per level-2 px, where the fine texture has averaged out
+  std::vector<RefinedPatch> fine, wide;
+  refiner.refineAll(xr, guesses, fine);
+  refiner.refineAll(xr, guesses, wide, 2, coarse);
+  std::size_t fineOk = 0;
+  std::vector<double> errors;
+  for (std::size_t k = 0; k < xr.size(); ++k) {
+    fineOk += fine[k].status == RefineStatus::Refined ? 1 : 0;
+    if (wide[k].status == RefineStatus::Refined) {
+      EXPECT_EQ(wide[k].currentLevel, 2);
+      errors.push_back(cv::norm(wide[k].c - applyAffine(M, xr[k])));
+    }
+  }
+  std::cout << "[measured] 7 px off: fine " << fineOk << "/" << xr.size() << ", coarse " << errors.size()
+            << ", median error " << median(errors) << " px, worst " << quantile(errors, 1.0) << " px" << std::endl;
+  EXPECT_LT(static_cast<double>(fineOk), 0.2 * static_cast<double>(xr.size()));
+  EXPECT_GT(static_cast<double>(errors.size()), 0.6 * static_cast<double>(xr.size()));
+  EXPECT_LT(median(errors), 0.5); // good enough for the fine alignment's basin
+  EXPECT_THROW(refiner.refineAll(xr, guesses, wide, 3, coarse), Exception); // beyond the constructor's levels
+}
+
 // static Gaussian noise on the current image: the mean error over hundreds of patches vanishes (the Jacobian comes
 // from the clean reference, so the noise does not bias it), and every accepted patch stays within a bound
 TEST(PatchRefiner, StaticNoiseLeavesNoBias)

@@ -402,6 +402,12 @@ TEST(SiftMatcherOptions, BadOptionsAreRejected)
       {"tracking.minInliers", [](MatchOptions &o) { o.tracking.minInliers = 0; }},
       {"tracking.minRetention", [](MatchOptions &o) { o.tracking.minRetention = 1.5; }},
       {"tracking.minInlierRatio", [](MatchOptions &o) { o.tracking.minInlierRatio = std::nan(""); }},
+      {"refine.scaleLevels", [](MatchOptions &o) { o.refine.scaleLevels = 5; }},
+      {"follow.maxPatches", [](MatchOptions &o) { o.follow.maxPatches = 0; }},
+      {"follow.marginPx", [](MatchOptions &o) { o.follow.marginPx = -1.0; }},
+      {"follow.redetectFraction", [](MatchOptions &o) { o.follow.redetectFraction = 1.5; }},
+      {"follow.redetectPeriod", [](MatchOptions &o) { o.follow.redetectPeriod = -1; }},
+      {"follow.orderCellPx", [](MatchOptions &o) { o.follow.orderCellPx = std::nan(""); }},
   };
   for (const auto &[field, mutate] : badMatch) {
     MatchOptions o;

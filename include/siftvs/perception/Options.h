@@ -201,10 +201,10 @@ struct RefineOptions
   */
   double maxPositionSigmaPx = 0.2;
   /*!
-    Pyramid levels beyond full size, in [0, 4] (added): a patch whose guess scales it by s = sqrt(det A) is
-    aligned with the reference halved round(−log2 s) times (s < 1) or the current image halved round(log2 s)
-    times (s > 1), at most this many, so that its samples stay near one current pixel apart. Nothing changes
-    for s ∈ [0.71, 1.41); 2 covers the ×3 zoom either way that a followed sequence may go through.
+    Reference pyramid levels, in [0, 4] (added): a patch whose guess shrinks it by s = sqrt(det A) < 0.71 is
+    aligned with the reference halved round(−log2 s) times, at most this many, so that the reference holds no
+    detail the current image has lost; 2 covers a zoom out to 1/3. An enlarged patch stays on the full-size
+    images (measured more precise: PatchRefiner). Nothing changes for s ≥ 0.71.
   */
   int scaleLevels = 2;
 };

@@ -39,9 +39,19 @@ cv::Mat renderGray(sim::Renderer &renderer, sim::Model &model, sim::FreeCamera &
 // start pose, then geometric decay of the start displacement's twist towards the reference pose
 RenderedSequence recordSequence(const SequenceSpec &spec)
 {
-  sim::Model model(sim::resolveScenePath("free"));
+  sim::SceneSpec scene;
+  scene.scene = "free";
+  scene.render = sim::RenderOptions{spec.width, spec.height, false, 2000};
+  sim::SceneSetup setup(scene);
+  if (spec.textureDetail < 1.0) {
+    const cv::Mat texture = setup.targetTexture();
+    cv::Mat coarse;
+    cv::resize(texture, coarse, cv::Size(), spec.textureDetail, spec.textureDetail, cv::INTER_AREA);
+    setup.setTargetTexture(coarse); // enlarged back bilinearly to the texture's size
+  }
+  sim::Model &model = setup.model();
   sim::FreeCamera camera(model);
-  sim::Renderer renderer(model.model(), sim::RenderOptions{spec.width, spec.height, false, 2000});
+  sim::Renderer &renderer = setup.renderer();
   RenderedSequence seq;
   seq.cam = renderer.cameraParameters(camera.cameraId());
   const vpHomogeneousMatrix wMcRef = sim::referenceCameraPose(model, camera.cameraId());

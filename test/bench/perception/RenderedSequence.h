@@ -26,6 +26,12 @@ struct SequenceSpec
   //! frame k is at the fraction decay^k of the start displacement along the SE(3) geodesic: a servo with
   //! gain 0.3 per period (siftvs_servo's default 7.5 1/s at 40 ms) shrinks its error by 0.7 per frame
   double decay = 0.7;
+  /*!
+    The target's texture reduced to this fraction of its resolution (area averaging) and enlarged back, in
+    (0, 1]: 1 is the project's texture; 0.25 keeps only its coarse detail, a texture of another keypoint density
+    (about a fifth of the keypoints at 640×480).
+  */
+  double textureDetail = 1.0;
 };
 
 //! Reference image, current frames and the plane-induced homography of each frame.
@@ -38,7 +44,8 @@ struct RenderedSequence
 };
 
 /*!
-  \brief Renders the free-camera scene (scene_free_camera.xml, "free") along the trajectory of \p spec.
+  \brief Renders the free-camera scene (scene_free_camera.xml, "free") along the trajectory of \p spec, with
+  the target's texture reduced to SequenceSpec::textureDetail.
 
   Grey conversion is OpenCV's BGR2GRAY, as siftvs_servo does.
   \throw siftvs::Exception from the simulator (missing model, no OSMesa context).

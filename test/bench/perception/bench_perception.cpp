@@ -48,15 +48,20 @@ double processCpuMs()
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
-// the sequence of one resolution, rendered on first use and kept for the whole run
-const bench::RenderedSequence &sequence(int width)
+// the project's texture, and the texture of another keypoint density (its coarse detail only), in % of detail
+constexpr int kProjectTexture = 100;
+constexpr int kCoarseTexture = 25;
+
+// the sequence of one resolution and texture, rendered on first use and kept for the whole run
+const bench::RenderedSequence &sequence(int width, int detailPct = kProjectTexture)
 {
-  static std::map<int, std::unique_ptr<bench::RenderedSequence>> cache;
-  auto &slot = cache[width];
+  static std::map<std::pair<int, int>, std::unique_ptr<bench::RenderedSequence>> cache;
+  auto &slot = cache[{width, detailPct}];
   if (!slot) {
     bench::SequenceSpec spec;
     spec.width = width;
     spec.height = width * 3 / 4;
+    spec.textureDetail = detailPct / 100.0;
     slot = std::make_unique<bench::RenderedSequence>(bench::recordSequence(spec));
   }
   return *slot;
@@ -199,8 +204,12 @@ struct ResolutionResult
   double naiveMedErr = std::nan(""), defaultMedErr = std::nan("");
   double naiveInliers = 0.0, defaultInliers = 0.0;
   int trackedFrames = 0, fallbackFrames = 0, frames = 0;
+  int followedFrames = 0, guidedFrames = 0; // of the tracked ones
+  double referenceKeypoints = 0.0;
+  Times followed; // followed frames only
 };
-std::map<int, ResolutionResult> g_results;
+//! per (width, texture detail %)
+std::map<std::pair<int, int>, ResolutionResult> g_results;
 
 // mean of a vector (0 when empty)
 double mean(const std::vector<double> &v)
@@ -218,7 +227,8 @@ double mean(const std::vector<double> &v)
 void BM_Naive(benchmark::State &state)
 {
   const int width = static_cast<int>(state.range(0));
-  const bench::RenderedSequence &seq = sequence(width);
+  const int detail = static_cast<int>(state.range(1));
+  const bench::RenderedSequence &seq = sequence(width, detail);
   NaivePipeline naive(seq.reference);
   std::size_t frame = 0;
   std::vector<double> times;
@@ -242,7 +252,7 @@ void BM_Naive(benchmark::State &state)
     }
   }
   const auto n = static_cast<double>(times.size());
-  ResolutionResult &r = g_results[width];
+  ResolutionResult &r = g_results[{width, detail}];
   r.naive.add(mean(times));
   r.naiveCpu.add(cpu / n);
   r.naiveMedErr = median(acc.positionPx);
@@ -255,10 +265,11 @@ void BM_Naive(benchmark::State &state)
   state.counters["med_err_px"] = r.naiveMedErr;
 }
 BENCHMARK(BM_Naive)
-    ->ArgName("width")
-    ->Args({320})
-    ->Args({640})
-    ->Args({1280})
+    ->ArgNames({"width", "texture_detail_pct"})
+    ->Args({320, kProjectTexture})
+    ->Args({640, kProjectTexture})
+    ->Args({1280, kProjectTexture})
+    ->Args({640, kCoarseTexture})
     ->UseManualTime()
     ->Iterations(20) // one pass over the sequence: 1280×960 costs seconds per frame
     ->Unit(benchmark::kMillisecond);
@@ -274,12 +285,15 @@ enum class Part
 void BM_Default(benchmark::State &state, Part part)
 {
   const int width = static_cast<int>(state.range(0));
-  const bench::RenderedSequence &seq = sequence(width);
+  const int detail = static_cast<int>(state.range(1));
+  const bench::RenderedSequence &seq = sequence(width, detail);
   const std::shared_ptr<const Reference> reference = Reference::create(seq.reference, seq.cam);
   SiftMatcher matcher(reference);
   Correspondences out;
-  ResolutionResult &r = g_results[width];
-  std::vector<double> firstTimes, trackedTimes, fallbackTimes, firstCpu, trackedCpu;
+  ResolutionResult &r = g_results[{width, detail}];
+  r.referenceKeypoints = static_cast<double>(reference->size());
+  std::vector<double> firstTimes, trackedTimes, fallbackTimes, firstCpu, trackedCpu, followedTimes;
+  int followedFrames = 0, guidedFrames = 0;
   Accuracy acc;
   double inliers = 0.0;
   int framesMatched = 0;
@@ -301,6 +315,13 @@ void BM_Default(benchmark::State &state, Part part)
       else if (s.path != FramePath::Full) { // followed or guided: predicted from the last frame
         tracked.push_back(ms);
         trackedCpu.push_back(cpu);
+        if (s.path == FramePath::Followed) {
+          followedTimes.push_back(ms);
+          ++followedFrames;
+        }
+        else {
+          ++guidedFrames;
+        }
       }
       else {
         fallbackTimes.push_back(ms);
@@ -324,6 +345,11 @@ void BM_Default(benchmark::State &state, Part part)
     r.fallback.add(mean(fallbackTimes));
     const auto passes = static_cast<int>(state.iterations());
     r.trackedFrames = static_cast<int>(trackedTimes.size()) / passes;
+    r.followedFrames = followedFrames / passes;
+    r.guidedFrames = guidedFrames / passes;
+    r.followed.add(median(followedTimes));
+    state.counters["followed_frames"] = r.followedFrames;
+    state.counters["followed_ms_median"] = median(followedTimes);
     r.fallbackFrames = static_cast<int>(fallbackTimes.size()) / passes;
     r.frames = static_cast<int>(seq.frames.size());
     r.defaultMedErr = median(acc.positionPx);
@@ -340,18 +366,20 @@ void BM_Default(benchmark::State &state, Part part)
   }
 }
 BENCHMARK_CAPTURE(BM_Default, first, Part::First)
-    ->ArgName("width")
-    ->Args({320})
-    ->Args({640})
-    ->Args({1280})
+    ->ArgNames({"width", "texture_detail_pct"})
+    ->Args({320, kProjectTexture})
+    ->Args({640, kProjectTexture})
+    ->Args({1280, kProjectTexture})
+    ->Args({640, kCoarseTexture})
     ->UseManualTime()
     ->Iterations(10)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Default, tracked, Part::Tracked)
-    ->ArgName("width")
-    ->Args({320})
-    ->Args({640})
-    ->Args({1280})
+    ->ArgNames({"width", "texture_detail_pct"})
+    ->Args({320, kProjectTexture})
+    ->Args({640, kProjectTexture})
+    ->Args({1280, kProjectTexture})
+    ->Args({640, kCoarseTexture})
     ->UseManualTime()
     ->Iterations(3) // passes over the 20 frames
     ->Unit(benchmark::kMillisecond);
@@ -477,7 +505,7 @@ void BM_Lever(benchmark::State &state)
     state.counters[bins[b]] = median(acc.positionBySize[b]);
     state.counters[std::string("n") + bins[b]] = static_cast<double>(acc.positionBySize[b].size()) / frames;
   }
-  const ResolutionResult &r = g_results[640];
+  const ResolutionResult &r = g_results[{640, kProjectTexture}];
   if (!r.naive.perFrame.empty()) {
     state.counters["x_naive"] = total / frames / r.naive.med();
   }
@@ -502,20 +530,24 @@ void printSummary()
   std::printf("\nbench_perception summary, OpenCV threads %d ", cv::getNumThreads());
   std::printf(" (ms per frame: median over repetitions [min–max]; ratio = default / "
               "naive, same run)\n");
-  std::printf("| image | naive | default first frame | ratio | default tracked | ratio | CPU ratio first/tracked "
-              "| tracked/fallback frames | fallback frame | inliers naive/default | median error naive/default px |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const auto &[width, r] : g_results) {
+  std::printf("| image | texture (reference keypoints) | naive | default first frame | ratio | default tracked | ratio "
+              "| followed frame | ratio | CPU ratio first/tracked | followed/guided/fallback frames | fallback frame "
+              "| inliers naive/default | median error naive/default px |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto &[key, r] : g_results) {
     if (r.naive.perFrame.empty() && r.tracked.perFrame.empty()) {
       continue;
     }
+    const auto [width, detail] = key;
     const double naive = r.naive.med();
-    std::printf("| %dx%d | %.1f [%s] | %.1f [%s] | %.3f | %.1f [%s] | %.3f | %.3f/%.3f | %d/%d of %d | %.1f | "
-                "%.0f/%.0f | %.3f/%.3f |\n",
-                width, width * 3 / 4, naive, spreadString(r.naive).c_str(), r.first.med(),
+    std::printf("| %dx%d | %s (%.0f) | %.1f [%s] | %.1f [%s] | %.3f | %.1f [%s] | %.3f | %.2f [%s] | %.4f | %.3f/%.3f "
+                "| %d/%d/%d of %d | %.1f | %.0f/%.0f | %.3f/%.3f |\n",
+                width, width * 3 / 4, detail == kProjectTexture ? "project's" : "coarse detail", r.referenceKeypoints,
+                naive, spreadString(r.naive).c_str(), r.first.med(),
                 spreadString(r.first).c_str(), r.first.med() / naive, r.tracked.med(), spreadString(r.tracked).c_str(),
-                r.tracked.med() / naive, r.firstCpu.med() / r.naiveCpu.med(), r.trackedCpu.med() / r.naiveCpu.med(),
-                r.trackedFrames, r.fallbackFrames, r.frames, r.fallback.med(), r.naiveInliers, r.defaultInliers,
+                r.tracked.med() / naive, r.followed.med(), spreadString(r.followed).c_str(), r.followed.med() / naive,
+                r.firstCpu.med() / r.naiveCpu.med(), r.trackedCpu.med() / r.naiveCpu.med(), r.followedFrames,
+                r.guidedFrames, r.fallbackFrames, r.frames, r.fallback.med(), r.naiveInliers, r.defaultInliers,
                 r.naiveMedErr, r.defaultMedErr);
   }
 }
