@@ -450,6 +450,22 @@ TEST(SiftMatcherFollowing, RedetectsOnCountAndPeriod)
   EXPECT_GE(redetected, 1);
 }
 
+// a scene with relief is verified by the fundamental matrix: each point followed by its own last motion, the others
+// through the plane fitted to the last frame; on this planar sequence every frame after the first is followed
+TEST(SiftMatcherFollowing, FundamentalGeometryFollowsPerPoint)
+{
+  const WarpedSequence seq = makeSequence(kImage, driftingWarps(8));
+  MatchOptions fundamental;
+  fundamental.geometry = Geometry::Fundamental;
+  SiftMatcher m(Reference::create(seq.reference, cameraFor(kImage)), fundamental);
+  const std::vector<MatchStats> stats = followSequence(m, seq, "fundamental");
+  EXPECT_EQ(stats[0].detectReason, DetectReason::NoPrediction);
+  for (std::size_t k = 1; k < stats.size(); ++k) {
+    EXPECT_EQ(stats[k].path, FramePath::Followed) << "frame " << k << ": " << toString(stats[k].detectReason);
+    EXPECT_EQ(stats[k].followCoarse, 0u) << "no coarse correction without a homography model";
+  }
+}
+
 // following is off with tracking off, without refinement, without a model, and when given features
 TEST(SiftMatcherFollowing, DisabledWhereItCannotRun)
 {

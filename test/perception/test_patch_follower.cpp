@@ -14,7 +14,7 @@ namespace
 using namespace siftvs::perception;
 
 const cv::Size kImage(640, 480);
-constexpr int kHalfSize = 8;     // RefineOptions' default patch half side
+constexpr int kHalfSize = 8;      // RefineOptions' default patch half side
 constexpr double kExactPx = 1e-9; // guesses are arithmetic on the inputs: exact up to rounding
 
 // a keypoint at (u, v) with a response

@@ -520,8 +520,8 @@ TEST(PatchRefiner, ScaleLevelsAlignZoomsOf2Point5BothWays)
       }
     }
     std::cout << "[measured] zoom " << zoom << ": " << total << " patches; with levels " << accepted[0]
-              << " aligned, median " << median(errors[0]) << " px, 90 % " << quantile(errors[0], 0.9)
-              << " px; without " << accepted[1] << " aligned, median " << median(errors[1]) << " px" << std::endl;
+              << " aligned, median " << median(errors[0]) << " px, 90 % " << quantile(errors[0], 0.9) << " px; without "
+              << accepted[1] << " aligned, median " << median(errors[1]) << " px" << std::endl;
     EXPECT_GT(total, 20u);
     EXPECT_GE(static_cast<double>(accepted[0]), kMinRefinedFraction * static_cast<double>(total));
     EXPECT_LT(median(errors[0]), kMaxPositionErrorPx);

@@ -232,7 +232,13 @@ struct FollowOptions
 {
   //! false: every frame is detected (MatchStats::detectReason = DetectReason::Disabled); also with tracking.enabled false
   bool enabled = true;
-  int maxPatches = 400; //!< candidates aligned per followed frame, >= 1; cost grows linearly with it
+  /*!
+    Candidates aligned per followed frame, >= 1; cost grows linearly with it. 1000, the reference's own keypoint
+    budget (SiftOptions::maxFeatures), tries every reference keypoint in view: measured on the rendered 640×480
+    sequence, 893 correspondences a followed frame in 3.9 ms, against 394 in 1.9 ms with 400 (the same error
+    per correspondence, and the features' noise falls as 1/√N).
+  */
+  int maxPatches = 1000;
   /*!
     Smallest distance of a candidate's predicted position from the image border, current px, >= 0, added to the
     patch's own predicted half extent: a patch that may leave the image is not tried (after the coarse

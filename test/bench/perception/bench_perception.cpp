@@ -50,7 +50,7 @@ double processCpuMs()
 
 // the project's texture, and the texture of another keypoint density (its coarse detail only), in % of detail
 constexpr int kProjectTexture = 100;
-constexpr int kCoarseTexture = 25;
+constexpr int kCoarseTexture = 8;
 
 // the sequence of one resolution and texture, rendered on first use and kept for the whole run
 const bench::RenderedSequence &sequence(int width, int detailPct = kProjectTexture)
@@ -512,6 +512,57 @@ void BM_Lever(benchmark::State &state)
 }
 BENCHMARK(BM_Lever)->DenseRange(0, 15)->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
 
+// following's budget (FollowOptions::maxPatches) on the 640×480 sequence: time of the followed frames, their
+// correspondences and their position error against the true homography
+void BM_FollowBudget(benchmark::State &state)
+{
+  const bench::RenderedSequence &seq = sequence(640, static_cast<int>(state.range(1)));
+  const std::shared_ptr<const Reference> reference = Reference::create(seq.reference, seq.cam);
+  MatchOptions options;
+  options.follow.maxPatches = static_cast<int>(state.range(0));
+  SiftMatcher matcher(reference, options);
+  Correspondences out;
+  Accuracy acc;
+  std::vector<double> followedMs;
+  double correspondences = 0.0;
+  for (auto _ : state) {
+    matcher.resetTracking();
+    std::vector<double> pass;
+    for (std::size_t f = 0; f < seq.frames.size(); ++f) {
+      const auto t0 = Clock::now();
+      matcher.match(seq.frames[f], out);
+      const double ms = msSince(t0);
+      if (matcher.lastStats().path != FramePath::Followed) {
+        continue;
+      }
+      pass.push_back(ms);
+      correspondences += static_cast<double>(out.size());
+      for (const auto &[ic, ir] : matcher.lastMatches()) {
+        acc.add(matcher.currentKeypoints()[static_cast<std::size_t>(ic)],
+                reference->keypoints()[static_cast<std::size_t>(ir)], seq.trueH[f]);
+      }
+    }
+    followedMs.insert(followedMs.end(), pass.begin(), pass.end());
+    state.SetIterationTime(median(pass) / 1000.0);
+  }
+  state.counters["followed_frames"] = static_cast<double>(followedMs.size()) / static_cast<double>(state.iterations());
+  state.counters["followed_ms_median"] = median(followedMs);
+  state.counters["correspondences"] = correspondences / static_cast<double>(followedMs.size());
+  state.counters["med_err_px"] = median(acc.positionPx);
+}
+BENCHMARK(BM_FollowBudget)
+    ->ArgNames({"max_patches", "texture_detail_pct"})
+    ->Args({200, kProjectTexture})
+    ->Args({400, kProjectTexture})
+    ->Args({700, kProjectTexture})
+    ->Args({1000, kProjectTexture})
+    ->Args({100000, kProjectTexture})
+    ->Args({400, kCoarseTexture})
+    ->Args({1000, kCoarseTexture})
+    ->UseManualTime()
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
+
 // "a – b" of a spread
 std::string spreadString(const Times &t)
 {
@@ -543,9 +594,9 @@ void printSummary()
     std::printf("| %dx%d | %s (%.0f) | %.1f [%s] | %.1f [%s] | %.3f | %.1f [%s] | %.3f | %.2f [%s] | %.4f | %.3f/%.3f "
                 "| %d/%d/%d of %d | %.1f | %.0f/%.0f | %.3f/%.3f |\n",
                 width, width * 3 / 4, detail == kProjectTexture ? "project's" : "coarse detail", r.referenceKeypoints,
-                naive, spreadString(r.naive).c_str(), r.first.med(),
-                spreadString(r.first).c_str(), r.first.med() / naive, r.tracked.med(), spreadString(r.tracked).c_str(),
-                r.tracked.med() / naive, r.followed.med(), spreadString(r.followed).c_str(), r.followed.med() / naive,
+                naive, spreadString(r.naive).c_str(), r.first.med(), spreadString(r.first).c_str(),
+                r.first.med() / naive, r.tracked.med(), spreadString(r.tracked).c_str(), r.tracked.med() / naive,
+                r.followed.med(), spreadString(r.followed).c_str(), r.followed.med() / naive,
                 r.firstCpu.med() / r.naiveCpu.med(), r.trackedCpu.med() / r.naiveCpu.med(), r.followedFrames,
                 r.guidedFrames, r.fallbackFrames, r.frames, r.fallback.med(), r.naiveInliers, r.defaultInliers,
                 r.naiveMedErr, r.defaultMedErr);
