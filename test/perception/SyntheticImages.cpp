@@ -82,6 +82,27 @@ WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Mat
   return seq;
 }
 
+// the start warp scaled by 0.8 per frame
+std::vector<cv::Matx33d> convergingWarps(const cv::Size &imageSize, int frames)
+{
+  std::vector<cv::Matx33d> Hs;
+  double s = 1.0;
+  for (int k = 0; k < frames; ++k, s *= 0.8) {
+    Hs.push_back(translation(12.0 * s, -8.0 * s) * rotationZoom(imageSize, 12.0 * s, std::pow(1.12, s)));
+  }
+  return Hs;
+}
+
+// a shift and a turn growing linearly
+std::vector<cv::Matx33d> driftingWarps(const cv::Size &imageSize, int frames)
+{
+  std::vector<cv::Matx33d> Hs;
+  for (int k = 0; k < frames; ++k) {
+    Hs.push_back(translation(1.0 * k, 0.5 * k) * rotationZoom(imageSize, 0.1 * k, 1.0));
+  }
+  return Hs;
+}
+
 // pure translation
 cv::Matx33d translation(double dx, double dy) { return cv::Matx33d(1, 0, dx, 0, 1, dy, 0, 0, 1); }
 

@@ -53,6 +53,10 @@ cv::Mat sequenceTexture(const cv::Size &imageSize, std::uint64_t seed = 7);
 WarpedSequence makeSequence(const cv::Size &imageSize, const std::vector<cv::Matx33d> &Hs, const cv::Mat &texture,
                             const cv::Mat &currentTexture);
 
+//! A converging motion, as a servo closes its error: frame k is (12°, zoom 1.12, 12 px right, 8 px up) scaled by 0.8^k.
+std::vector<cv::Matx33d> convergingWarps(const cv::Size &imageSize, int frames);
+//! A small steady drift: frame k is shifted (k, k/2) px and turned 0.1·k° (about 1.5 px a frame at the corners).
+std::vector<cv::Matx33d> driftingWarps(const cv::Size &imageSize, int frames);
 //! Homography translating content by (dx, dy) pixels.
 cv::Matx33d translation(double dx, double dy);
 

@@ -45,26 +45,9 @@ const double kWrongMatchPx = 2.0 * MatchOptions().ransacThresholdPx;
 // the followed set adds patches SIFT did not match, a little less precise: 0.13-0.16 px)
 constexpr double kMedianErrorPx = 0.2;
 
-// a converging motion, as a servo closes its error: frame k is the start warp scaled by 0.8^k
-std::vector<cv::Matx33d> convergingWarps(int frames)
-{
-  std::vector<cv::Matx33d> Hs;
-  double s = 1.0;
-  for (int k = 0; k < frames; ++k, s *= 0.8) {
-    Hs.push_back(translation(12.0 * s, -8.0 * s) * rotationZoom(kImage, 12.0 * s, std::pow(1.12, s)));
-  }
-  return Hs;
-}
-
-// small steady drift (about 1.5 px per frame at the corners)
-std::vector<cv::Matx33d> driftingWarps(int frames)
-{
-  std::vector<cv::Matx33d> Hs;
-  for (int k = 0; k < frames; ++k) {
-    Hs.push_back(translation(1.0 * k, 0.5 * k) * rotationZoom(kImage, 0.1 * k, 1.0));
-  }
-  return Hs;
-}
+// the shared sequences' motions at this file's image size
+std::vector<cv::Matx33d> convergingWarps(int frames) { return test::convergingWarps(kImage, frames); }
+std::vector<cv::Matx33d> driftingWarps(int frames) { return test::driftingWarps(kImage, frames); }
 
 // full matching of every frame, refined as by default
 MatchOptions fullOnly()
@@ -200,8 +183,9 @@ TEST(SiftMatcherFollowing, FollowedFramesMatchLikeFullMatching)
   EXPECT_GE(followed, 10);
 }
 
-// the default budget: the first candidates of the spread order, every one of them right
-TEST(SiftMatcherFollowing, DefaultBudgetFollowsTheFirstCandidates)
+// the default budget tries every reference keypoint in view (a drift of a few px keeps nearly all of them in view),
+// and the alignment accepts as many of them as the refinement of full matching accepts of its verified matches
+TEST(SiftMatcherFollowing, DefaultBudgetTriesEveryKeypointInView)
 {
   const WarpedSequence seq = makeSequence(kImage, driftingWarps(8));
   const std::shared_ptr<const Reference> ref = Reference::create(seq.reference, cameraFor(kImage));
@@ -210,7 +194,8 @@ TEST(SiftMatcherFollowing, DefaultBudgetFollowsTheFirstCandidates)
   const std::vector<MatchStats> stats = followSequence(m, seq, "drift");
   for (std::size_t k = 1; k < stats.size(); ++k) {
     EXPECT_EQ(stats[k].path, FramePath::Followed) << "frame " << k;
-    EXPECT_EQ(stats[k].followCandidates, static_cast<std::size_t>(MatchOptions().follow.maxPatches));
+    EXPECT_LE(stats[k].followCandidates, static_cast<std::size_t>(MatchOptions().follow.maxPatches));
+    EXPECT_GE(stats[k].followCandidates, 0.9 * static_cast<double>(ref->size())) << "frame " << k;
     // the alignment accepts as large a share of its candidates as the refinement of full matching does of its
     // verified matches (flat and uncertain patches are refused either way)
     full.match(seq.frames[k]);

@@ -38,26 +38,9 @@ constexpr double kMinFractionWithin = 0.95; // share of correspondences under kM
 constexpr double kMinSharedWithFull = 0.95;
 constexpr double kMinTrackedVsFull = 0.95; // tracked count / full count
 
-// a converging motion, as a servo closes its error: frame k is the start warp scaled by 0.8^k
-std::vector<cv::Matx33d> convergingWarps(int frames)
-{
-  std::vector<cv::Matx33d> Hs;
-  double s = 1.0;
-  for (int k = 0; k < frames; ++k, s *= 0.8) {
-    Hs.push_back(translation(12.0 * s, -8.0 * s) * rotationZoom(kImage, 12.0 * s, std::pow(1.12, s)));
-  }
-  return Hs;
-}
-
-// small steady drift (about 1.5 px per frame at the corners), so that the tracking window stays at its minimum
-std::vector<cv::Matx33d> driftingWarps(int frames)
-{
-  std::vector<cv::Matx33d> Hs;
-  for (int k = 0; k < frames; ++k) {
-    Hs.push_back(translation(1.0 * k, 0.5 * k) * rotationZoom(kImage, 0.1 * k, 1.0));
-  }
-  return Hs;
-}
+// the shared sequences' motions at this file's image size
+std::vector<cv::Matx33d> convergingWarps(int frames) { return test::convergingWarps(kImage, frames); }
+std::vector<cv::Matx33d> driftingWarps(int frames) { return test::driftingWarps(kImage, frames); }
 
 // full matching only, for comparisons
 MatchOptions noTracking()
