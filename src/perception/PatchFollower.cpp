@@ -48,9 +48,7 @@ void PatchFollower::setReference(const std::vector<cv::KeyPoint> &keypoints, con
   }
 
   m_seen.assign(n, 0);
-  m_seenBefore.assign(n, 0);
   m_c.assign(n, cv::Point2d());
-  m_cPrev.assign(n, cv::Point2d());
   m_A.assign(n, cv::Matx22d::eye());
   const auto budget = std::min(n, static_cast<std::size_t>(m_options.maxPatches));
   m_targets.reserve(budget);
@@ -67,18 +65,11 @@ void PatchFollower::reset()
   m_hasFrame = false;
 }
 
-// a point returned last frame moves with it (model or its own motion); any other from the predicted model
+// a point returned last frame moves by M from where it was; any other from the predicted homography
 PatchGuess PatchFollower::guessOf(int i, const FollowPrediction &prediction) const
 {
   const auto k = static_cast<std::size_t>(i);
   if (m_hasFrame && m_seen[k] == m_frame) {
-    if (prediction.perPoint) {
-      const bool moving = m_seenBefore[k] == m_frame - 1;
-      PatchGuess g;
-      g.c = moving ? m_c[k] + (m_c[k] - m_cPrev[k]) : m_c[k];
-      g.A = m_A[k];
-      return g;
-    }
     PatchGuess g = guessFromHomography(prediction.M, m_c[k]);
     g.A = g.A * m_A[k];
     return g;
@@ -119,7 +110,7 @@ std::size_t PatchFollower::select(const FollowPrediction &prediction, const cv::
   return followed;
 }
 
-// the frame's returned points become the last ones; the last ones move to before-last
+// the frame's returned points become the last ones
 void PatchFollower::commit(const std::vector<std::pair<int, int>> &matches, const std::vector<RefinedPatch> &patches)
 {
   ++m_frame;
@@ -129,8 +120,6 @@ void PatchFollower::commit(const std::vector<std::pair<int, int>> &matches, cons
   }
   for (std::size_t k = 0; k < matches.size(); ++k) {
     const auto i = static_cast<std::size_t>(matches[k].second);
-    m_seenBefore[i] = m_seen[i];
-    m_cPrev[i] = m_c[i];
     m_seen[i] = m_frame;
     m_c[i] = patches[k].c;
     m_A[i] = patches[k].A;

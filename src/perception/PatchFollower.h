@@ -23,18 +23,15 @@ namespace siftvs::perception
 {
 
 /*!
-  \brief How the next frame is predicted from the verified ones, full-size pixels.
-
-  With a homography model: \p H is the predicted reference → current homography of this frame and \p M the
-  predicted motion of the last frame's image points into this one (H · H_last⁻¹). Without one (Geometry::Fundamental):
-  \p perPoint is true, each point followed last frame moves by its own last motion, and \p H is a homography fitted
-  to the last frame's correspondences, for the others.
+  \brief How the next frame is predicted from the verified ones, full-size pixels: \p H, the predicted reference →
+  current homography of this frame (the model's, or with relief the dominant plane's), and \p M, the predicted
+  motion of the last frame's image points into this one (H · H_last⁻¹). A point returned last frame is moved by M from
+  where it was (so a point off the plane keeps its parallax), any other is sent by H from the reference.
 */
 struct FollowPrediction
 {
   cv::Matx33d H = cv::Matx33d::eye(); //!< reference → current pixels
-  cv::Matx33d M = cv::Matx33d::eye(); //!< last frame → this frame pixels (ignored when perPoint)
-  bool perPoint = false;              //!< true: each point by its own last motion (no plane model)
+  cv::Matx33d M = cv::Matx33d::eye(); //!< last frame → this frame pixels
 };
 
 /*!
@@ -80,8 +77,8 @@ public:
 
   /*!
     \brief Records a verified frame: \p patches[k] is where reference keypoint \p matches[k].second is now (current
-    px, its local map). A frame without patches (refinement off or fallen back) still counts as a frame, so nothing
-    is predicted from before it by a point's own motion.
+    px, its local map). A frame without patches (refinement off or fallen back) still counts as a frame, so no point
+    is moved from where it was before it.
   */
   void commit(const std::vector<std::pair<int, int>> &matches, const std::vector<RefinedPatch> &patches);
 
@@ -96,14 +93,12 @@ private:
   int m_halfSizePx;
   std::vector<cv::Point2d> m_referencePoints; //!< reference keypoint positions, px
   std::vector<int> m_order;                   //!< the candidate order (indices into the reference keypoints)
-  // the motion state per reference keypoint: the frame numbers it was last and before-last returned in
-  std::vector<long> m_seen;
-  std::vector<long> m_seenBefore;
-  std::vector<cv::Point2d> m_c;     //!< its last current position, px
-  std::vector<cv::Point2d> m_cPrev; //!< the one before
-  std::vector<cv::Matx22d> m_A;     //!< its last local map
-  long m_frame = 0;                 //!< number of the last committed frame, or of the last reset()
-  bool m_hasFrame = false;          //!< a frame was committed since the last reset()
+  // the state per reference keypoint
+  std::vector<long> m_seen;     //!< the number of the frame it was last returned in
+  std::vector<cv::Point2d> m_c; //!< its position then, current px
+  std::vector<cv::Matx22d> m_A; //!< its local map then
+  long m_frame = 0;             //!< number of the last committed frame, or of the last reset()
+  bool m_hasFrame = false;      //!< a frame was committed since the last reset()
   // this frame's candidates
   std::vector<cv::Point2d> m_targets;
   std::vector<PatchGuess> m_guesses;

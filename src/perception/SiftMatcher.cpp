@@ -142,6 +142,10 @@ struct SiftMatcher::Impl
   void correctCoarsely(FollowPrediction &prediction, const cv::Size &imageSize);
   //! After a returned frame: the follower's memory, the next prediction's plane and the re-detection schedule.
   void commitFollowing();
+  //! Geometry::Fundamental: the dominant plane of the frame's correspondences (refined or detected) into the history.
+  void commitPlane(bool refined);
+  //! The homography the last frame's points are moved from (m_H1, or m_plane with relief).
+  const cv::Matx33d &lastPlane() const;
   //! Extraction (or \p given's copy), then tracked or full matching; a TooFewCorrespondences throw also
   //! resets the tracking state.
   void extractAndMatch(const cv::Mat &gray, double conversionMs, Clock::time_point tStart,
@@ -202,10 +206,14 @@ struct SiftMatcher::Impl
   std::vector<unsigned char> m_coarseMask;   //!< its RANSAC mask
   std::vector<int> m_followIndex;            //!< per aligned patch of a followed attempt: its candidate number
   std::vector<RefinedPatch> m_followAligned; //!< the aligned patches of a followed attempt
-  std::vector<cv::Point2f> m_planeRef;       //!< scratch of the per-point prediction's homography fit
-  std::vector<cv::Point2f> m_planeCur;
-  cv::Matx33d m_plane;                          //!< homography fitted to the last returned frame (per-point prediction)
-  bool m_hasPlane = false;                      //!< m_plane is valid
+  std::vector<cv::Point2f> m_planeRef;       //!< scratch of the homography fits (reference px)
+  std::vector<cv::Point2f> m_planeCur;       //!< ... and current px
+  std::vector<unsigned char> m_planeMask;    //!< ... their RANSAC mask
+  // Geometry::Fundamental: the dominant plane's homography (RANSAC) of the last two returned frames, which stands
+  // for the homography model in the prediction
+  cv::Matx33d m_plane;                          //!< of the last returned frame
+  cv::Matx33d m_planePrev;                      //!< of the frame before it
+  int m_planeHistory = 0;                       //!< how many of them are valid (0, 1 or 2: consecutive frames)
   std::size_t m_detectedCount = 0;              //!< correspondences of the last detected frame (≤ follow.maxPatches)
   int m_followedInRow = 0;                      //!< followed frames since the last detected one
   DetectReason m_redetect = DetectReason::None; //!< set by a followed frame to have the next one detected
@@ -325,7 +333,7 @@ void SiftMatcher::Impl::resetTracking()
   m_lastInliers = 0;
   m_lastPredictionErrorPx = 0.0;
   m_follower.reset();
-  m_hasPlane = false;
+  m_planeHistory = 0;
   m_followedInRow = 0;
   m_redetect = DetectReason::None;
 }
@@ -499,7 +507,7 @@ bool SiftMatcher::Impl::mayFollow(bool featuresGiven)
   if (!o.follow.enabled || !o.tracking.enabled || !o.refine.enabled || o.geometry == Geometry::None || featuresGiven) {
     reason = DetectReason::Disabled;
   }
-  else if (o.geometry == Geometry::Homography ? m_history == 0 : !m_hasPlane) {
+  else if ((o.geometry == Geometry::Homography ? m_history : m_planeHistory) == 0) {
     reason = DetectReason::NoPrediction;
   }
   else {
@@ -509,20 +517,27 @@ bool SiftMatcher::Impl::mayFollow(bool featuresGiven)
   return reason == DetectReason::None;
 }
 
-// a homography model: constant image velocity as the guided matcher predicts; otherwise each point by its last
-// motion, and the last frame's fitted plane for the rest
+// constant image velocity of the verified homographies (as the guided matcher predicts), or with relief of the
+// dominant plane's; M moves the last frame's points
 FollowPrediction SiftMatcher::Impl::followPrediction() const
 {
   FollowPrediction p;
+  const cv::Matx33d &last = lastPlane();
   if (m_matchOptions.geometry == Geometry::Homography) {
     p.H = predictedModel();
-    p.M = p.H * m_H1.inv();
   }
   else {
-    p.H = m_plane;
-    p.perPoint = true;
+    const bool velocity = m_planeHistory >= 2 && m_matchOptions.tracking.constantVelocity;
+    p.H = velocity ? m_plane * m_planePrev.inv() * m_plane : m_plane;
   }
+  p.M = p.H * last.inv();
   return p;
+}
+
+// the homography the last frame's points are moved from: the verified model, or the dominant plane with relief
+const cv::Matx33d &SiftMatcher::Impl::lastPlane() const
+{
+  return m_matchOptions.geometry == Geometry::Homography ? m_H1 : m_plane;
 }
 
 // the first candidates aligned two levels up, whose homography (when enough agree) replaces the predicted one: a
@@ -553,7 +568,7 @@ void SiftMatcher::Impl::correctCoarsely(FollowPrediction &prediction, const cv::
     return;
   }
   prediction.H = cv::Matx33d(H);
-  prediction.M = prediction.H * m_H1.inv();
+  prediction.M = prediction.H * lastPlane().inv();
   m_stats.followCoarseInliers = agreeing;
 }
 
@@ -565,10 +580,8 @@ bool SiftMatcher::Impl::tryFollowed(const cv::Mat &gray)
   m_stats.followAttempted = true;
   FollowPrediction prediction = followPrediction();
   m_refiner.setCurrent(gray);
-  if (!prediction.perPoint) {
-    m_prediction = prediction.H; // what the prediction error is measured against: the motion model's
-    correctCoarsely(prediction, gray.size());
-  }
+  m_prediction = prediction.H; // what the prediction error is measured against: the motion model's
+  correctCoarsely(prediction, gray.size());
   m_stats.followRetained = m_follower.select(prediction, gray.size());
   m_stats.followCandidates = m_follower.indices().size();
   m_refiner.refineAll(m_follower.targets(), m_follower.guesses(), m_refineResults);
@@ -644,26 +657,14 @@ bool SiftMatcher::Impl::tryFollowed(const cv::Mat &gray)
   return true;
 }
 
-// the returned points for the next prediction; with per-point prediction also a plane through them for the rest;
-// the re-detection schedule from the count of this frame against the last detected one's
+// the returned points for the next prediction; with relief also the dominant plane through them; the re-detection
+// schedule from the count of this frame against the last detected one's
 void SiftMatcher::Impl::commitFollowing()
 {
   const bool refined = !m_refinedPatches.empty();
   m_follower.commit(m_matches, m_refinedPatches);
-  m_hasPlane = false;
-  if (m_matchOptions.geometry == Geometry::Fundamental && refined && m_matches.size() >= 4) {
-    const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();
-    m_planeRef.clear();
-    m_planeCur.clear();
-    for (std::size_t k = 0; k < m_matches.size(); ++k) {
-      m_planeRef.push_back(refKps[static_cast<std::size_t>(m_matches[k].second)].pt);
-      m_planeCur.emplace_back(static_cast<float>(m_refinedPatches[k].c.x), static_cast<float>(m_refinedPatches[k].c.y));
-    }
-    const cv::Mat H = cv::findHomography(m_planeRef, m_planeCur, 0); // least squares: a predictor, not a check
-    if (!H.empty()) {
-      m_plane = cv::Matx33d(H);
-      m_hasPlane = true;
-    }
+  if (m_matchOptions.geometry == Geometry::Fundamental) {
+    commitPlane(refined);
   }
 
   const FollowOptions &f = m_matchOptions.follow;
@@ -681,6 +682,34 @@ void SiftMatcher::Impl::commitFollowing()
   else if (f.redetectPeriod > 0 && m_followedInRow >= f.redetectPeriod) {
     m_redetect = DetectReason::RedetectPeriod;
   }
+}
+
+// RANSAC at the coarse threshold: the plane that most points of the frame lie on, a predictor (the frame itself was
+// verified by F); points off it are moved by its motion from where they were, which differs from theirs only by
+// the change of their parallax in a period
+void SiftMatcher::Impl::commitPlane(bool refined)
+{
+  const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();
+  m_planeRef.clear();
+  m_planeCur.clear();
+  for (std::size_t k = 0; k < m_matches.size(); ++k) {
+    const cv::KeyPoint &kr = refKps[static_cast<std::size_t>(m_matches[k].second)];
+    m_planeRef.push_back(kr.pt);
+    m_planeCur.push_back(
+        refined ? cv::Point2f(static_cast<float>(m_refinedPatches[k].c.x), static_cast<float>(m_refinedPatches[k].c.y))
+                : m_curKeypoints[static_cast<std::size_t>(m_matches[k].first)].pt);
+  }
+  cv::Mat H;
+  if (m_planeRef.size() >= static_cast<std::size_t>(kCoarseMinInliers)) {
+    H = cv::findHomography(m_planeRef, m_planeCur, cv::RANSAC, kCoarseThresholdPx, m_planeMask);
+  }
+  if (H.empty()) {
+    m_planeHistory = 0;
+    return;
+  }
+  m_planePrev = m_plane;
+  m_plane = cv::Matx33d(H);
+  m_planeHistory = std::min(2, m_planeHistory + 1);
 }
 
 // constant image velocity when the last two frames were verified, else the last model

@@ -435,9 +435,10 @@ TEST(SiftMatcherFollowing, RedetectsOnCountAndPeriod)
   EXPECT_GE(redetected, 1);
 }
 
-// a scene with relief is verified by the fundamental matrix: each point followed by its own last motion, the others
-// through the plane fitted to the last frame; on this planar sequence every frame after the first is followed
-TEST(SiftMatcherFollowing, FundamentalGeometryFollowsPerPoint)
+// a scene with relief is verified by the fundamental matrix and predicted through its dominant plane (RANSAC over the
+// last frame's correspondences, constant velocity, the coarse correction); on this planar sequence every frame after
+// the first is followed
+TEST(SiftMatcherFollowing, FundamentalGeometryFollowsThroughTheDominantPlane)
 {
   const WarpedSequence seq = makeSequence(kImage, driftingWarps(8));
   MatchOptions fundamental;
@@ -447,7 +448,7 @@ TEST(SiftMatcherFollowing, FundamentalGeometryFollowsPerPoint)
   EXPECT_EQ(stats[0].detectReason, DetectReason::NoPrediction);
   for (std::size_t k = 1; k < stats.size(); ++k) {
     EXPECT_EQ(stats[k].path, FramePath::Followed) << "frame " << k << ": " << toString(stats[k].detectReason);
-    EXPECT_EQ(stats[k].followCoarse, 0u) << "no coarse correction without a homography model";
+    EXPECT_GT(stats[k].followCoarseInliers, 0u) << "frame " << k << ": the coarse correction of the plane";
   }
 }
 

@@ -90,8 +90,7 @@ TEST(PatchFollower, SelectsInsideTheImageWithinTheBudget)
   EXPECT_GT(all.indices().size(), kps.size() - 6 * 4); // only the first column of cells loses keypoints
 }
 
-// a committed point is predicted from where it was: the frame-to-frame motion M (homography) or its own last
-// motion (per point); the others from the plane H
+// a committed point is predicted from where it was, moved by the frame-to-frame motion M; the others from H
 TEST(PatchFollower, FollowedPointsMoveFromWhereTheyWere)
 {
   const std::vector<cv::KeyPoint> kps = gridKeypoints();
@@ -127,20 +126,6 @@ TEST(PatchFollower, FollowedPointsMoveFromWhereTheyWere)
     }
   }
   EXPECT_TRUE(found);
-
-  // per point: the second commit gives a velocity, (110, 55) − (100, 50)
-  p.c = cv::Point2d(110.0, 55.0);
-  follower.commit({{0, 0}}, {p});
-  FollowPrediction perPoint;
-  perPoint.perPoint = true;
-  follower.select(perPoint, kImage);
-  for (std::size_t k = 0; k < follower.indices().size(); ++k) {
-    if (follower.indices()[k] == 0) {
-      EXPECT_NEAR(follower.guesses()[k].c.x, 120.0, kExactPx);
-      EXPECT_NEAR(follower.guesses()[k].c.y, 60.0, kExactPx);
-      EXPECT_NEAR(follower.guesses()[k].A(0, 0), 1.2, kExactPx);
-    }
-  }
 }
 
 // reset() and a new reference forget the points; a frame without patches (unrefined) remembers none

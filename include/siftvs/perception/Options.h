@@ -218,9 +218,9 @@ struct RefineOptions
   matched last time, so the set grows back as the view changes), taken in a fixed order that spreads them over
   the reference image (the strongest keypoint of each cell of a grid first, then the second of each, …) up to
   #maxPatches. A patch aligned on the previous frame is predicted from there (its position and local map moved by
-  the predicted frame-to-frame motion); any other from the predicted model. Geometry::Homography predicts with
-  constant image velocity as TrackingOptions::constantVelocity; Geometry::Fundamental moves each followed point
-  by its last motion, and the others through a homography fitted to the last frame's correspondences.
+  the predicted frame-to-frame motion); any other from the predicted model: the verified homographies with constant
+  image velocity (TrackingOptions::constantVelocity), or with Geometry::Fundamental the dominant plane's (a RANSAC
+  homography of each frame's correspondences), corrected by a coarse alignment of the first 64 candidates.
   Each patch is aligned by the photometric refinement (RefineOptions, its correlation and uncertainty gates
   included), then the aligned positions are verified by the robust model (MatchOptions::geometry) and the frame is
   accepted only with the tracking gates: at least max(minMatches, tracking.minInliers) inliers, at least
