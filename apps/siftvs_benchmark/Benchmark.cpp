@@ -160,11 +160,13 @@ std::vector<std::size_t> shardStarts(const BenchmarkConfig &config, std::size_t 
 }
 
 
-// llvmpipe and OpenCV each start a thread per core: with several workers, one each
+// llvmpipe and OpenCV each start a thread per core: with several workers, none of llvmpipe's (each worker
+// rasterises in its own thread: 18.5 s against 20.8 s with one rasteriser thread each for 40 runs on 2 cores, the
+// images identical, test sim_render_threads_identical) and one of OpenCV's
 void limitLibraryThreads(int jobs)
 {
   if (jobs > 1) {
-    ::setenv("LP_NUM_THREADS", "1", 0); // before any OSMesa context; a user's setting wins
+    ::setenv("LP_NUM_THREADS", "0", 0); // before any OSMesa context; a user's setting wins
     cv::setNumThreads(1);
   }
 }

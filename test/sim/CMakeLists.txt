@@ -56,8 +56,13 @@ foreach(_case IN LISTS _bad_args)
   set_tests_properties(sim_render_cli_rejects_${_case_name} PROPERTIES LABELS sim TIMEOUT 60
     ENVIRONMENT "${_sim_env}")
 endforeach()
-set_tests_properties(sim_render_cli_katana sim_render_cli_free PROPERTIES LABELS sim TIMEOUT 60
-  ENVIRONMENT "${_sim_env}")
+# llvmpipe's thread count (siftvs_benchmark sets LP_NUM_THREADS=0 with several workers) changes no pixel
+add_test(NAME sim_render_threads_identical
+  COMMAND ${CMAKE_COMMAND} -DRENDER=${_render} -DOUT=${_out}
+          "-DARGS=--scene;free;--width;640;--height;480;--pose;10 -5 20 3 -2 15"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_render_threads.cmake)
+set_tests_properties(sim_render_cli_katana sim_render_cli_free sim_render_threads_identical PROPERTIES LABELS sim
+  TIMEOUT 60 ENVIRONMENT "${_sim_env}")
 endif()
 
 # The committed default texture must be exactly what scripts/make_texture.py generates. Needs a
