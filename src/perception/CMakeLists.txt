@@ -19,6 +19,7 @@ siftvs_add_library(perception SOURCES
   PatchRefiner.cpp
   PatchFollower.cpp
   SiftMatcher.cpp
+  SiftMatcherFollowing.cpp
   MatchObservation.cpp
   VisualMemory.cpp
   ViewLocalizer.cpp
