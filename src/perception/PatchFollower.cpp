@@ -78,13 +78,13 @@ PatchGuess PatchFollower::guessOf(int i, const FollowPrediction &prediction) con
 }
 
 // the candidate order, keeping the patches predicted well inside the image, up to the budget
-std::size_t PatchFollower::select(const FollowPrediction &prediction, const cv::Size &size)
+std::size_t PatchFollower::select(const FollowPrediction &prediction, const cv::Size &size, std::size_t limit)
 {
   m_targets.clear();
   m_guesses.clear();
   m_indices.clear();
   std::size_t followed = 0;
-  const auto budget = static_cast<std::size_t>(m_options.maxPatches);
+  const auto budget = std::min(static_cast<std::size_t>(m_options.maxPatches), limit);
   // the patch's corners and the bicubic and derivative taps, in reference px from its centre
   const double reach = m_halfSizePx + 2.5;
   for (const int i : m_order) {

@@ -58,10 +58,13 @@ public:
 
   /*!
     \brief The candidates of a frame of \p size under \p prediction: targets() (reference px), guesses()
-    (current px) and indices() (into the reference keypoints), in the candidate order.
+    (current px) and indices() (into the reference keypoints), in the candidate order, at most
+    min(FollowOptions::maxPatches, \p limit) of them (a smaller \p limit: the first ones only, e.g. for the coarse
+    alignment).
     \return how many of them were returned by the last committed frame (the retention gate's denominator).
   */
-  std::size_t select(const FollowPrediction &prediction, const cv::Size &size);
+  std::size_t select(const FollowPrediction &prediction, const cv::Size &size,
+                     std::size_t limit = static_cast<std::size_t>(-1));
 
   //! Reference positions of the candidates, px.
   const std::vector<cv::Point2d> &targets() const { return m_targets; }

@@ -433,7 +433,9 @@ void SiftMatcher::Impl::matchFull()
 bool SiftMatcher::Impl::refineMatches(const cv::Mat &gray)
 {
   const auto t0 = Clock::now();
-  m_refiner.setCurrent(gray);
+  if (!m_stats.followAttempted) {
+    m_refiner.setCurrent(gray); // a rejected followed attempt has converted this very frame already
+  }
   const bool fromModel = m_matchOptions.geometry == Geometry::Homography && !m_model.empty();
   const cv::Matx33d H = fromModel ? cv::Matx33d(m_model) : cv::Matx33d::eye();
   const std::vector<cv::KeyPoint> &refKps = m_reference->keypoints();

@@ -84,7 +84,7 @@ const cv::Matx33d &SiftMatcher::Impl::lastPlane() const
 // prediction off by more than the fine alignment's basin (its maxShiftPx) is then still followed
 void SiftMatcher::Impl::correctCoarsely(FollowPrediction &prediction, const cv::Size &imageSize)
 {
-  m_follower.select(prediction, imageSize);
+  m_follower.select(prediction, imageSize, kCoarsePatches);
   const std::size_t n = std::min(kCoarsePatches, m_follower.indices().size());
   m_coarseTargets.assign(m_follower.targets().begin(), m_follower.targets().begin() + static_cast<std::ptrdiff_t>(n));
   m_coarseGuesses.assign(m_follower.guesses().begin(), m_follower.guesses().begin() + static_cast<std::ptrdiff_t>(n));

@@ -36,11 +36,11 @@ constexpr double kMinSharedWithFull = 0.95;
 // both sides are the same reference patch aligned from different guesses to the same optimum (convergence
 // 0.005 px at the corners): they agree far below the refinement's own error
 constexpr double kMaxDifferenceFromFullPx = 0.05;
-// a wrong match: another point of the texture, tens of px from the truth. A right one is within the verification's
-// threshold of the *estimated* model, itself a fraction of a pixel off the truth; on these synthetic textures
-// (large flat shapes) some patches align up to 2.7 px off along an edge, with full matching as with following
-// (measured on the same frames: worst 1.3-1.8 px both ways), so twice the threshold separates the two
-const double kWrongMatchPx = 2.0 * MatchOptions().ransacThresholdPx;
+// a wrong match: another point of the texture, tens of px from the truth. A right one lies within the verification's
+// 2 px of the *estimated* model, itself off the truth by a fraction of a pixel; on these synthetic textures (large flat
+// shapes) a patch on a straight edge may slide along it: measured on every frame of these tests, full matching's
+// worst correspondence 2.04 px from the truth, following's 2.08 px (the same patches agree to 0.01 px)
+constexpr double kWrongMatchPx = 2.5;
 // the followed frame's median transfer error against the true warp (full matching's: 0.11-0.14 px on these frames;
 // the followed set adds patches SIFT did not match, a little less precise: 0.13-0.16 px)
 constexpr double kMedianErrorPx = 0.2;

@@ -1,5 +1,6 @@
 // PatchFollower: the candidate order spreads over the reference, the selection keeps patches predicted inside the
 // image within the budget, a followed point moves with the predicted motion or its own, and reset() forgets.
+#include <algorithm>
 #include <set>
 #include <utility>
 #include <vector>
@@ -40,14 +41,21 @@ std::vector<cv::KeyPoint> gridKeypoints()
   return kps;
 }
 
+// a follower of the grid's keypoints with a budget of \p maxPatches
+PatchFollower gridFollower(const std::vector<cv::KeyPoint> &kps, int maxPatches)
+{
+  FollowOptions options;
+  options.maxPatches = maxPatches;
+  PatchFollower follower(options, kHalfSize);
+  follower.setReference(kps, kImage);
+  return follower;
+}
+
 // the first candidates are the strongest keypoint of every cell, then the second of every cell, ...
 TEST(PatchFollower, OrderTakesEveryCellBeforeASecondOfAny)
 {
   const std::vector<cv::KeyPoint> kps = gridKeypoints();
-  FollowOptions options;
-  options.maxPatches = 1000;
-  PatchFollower follower(options, kHalfSize);
-  follower.setReference(kps, kImage);
+  PatchFollower follower = gridFollower(kps, 1000);
   follower.select(FollowPrediction(), kImage); // identity: every keypoint where it is in the reference
   const std::vector<int> &order = follower.indices();
   ASSERT_EQ(order.size(), kps.size());
@@ -67,20 +75,19 @@ TEST(PatchFollower, OrderTakesEveryCellBeforeASecondOfAny)
 TEST(PatchFollower, SelectsInsideTheImageWithinTheBudget)
 {
   const std::vector<cv::KeyPoint> kps = gridKeypoints();
-  FollowOptions options;
-  options.maxPatches = 30;
-  PatchFollower follower(options, kHalfSize);
-  follower.setReference(kps, kImage);
+  PatchFollower follower = gridFollower(kps, 30);
   EXPECT_EQ(follower.select(FollowPrediction(), kImage), 0u); // nothing followed yet
   EXPECT_EQ(follower.indices().size(), 30u);
+  const std::vector<int> first30 = follower.indices();
+  follower.select(FollowPrediction(), kImage, 10); // a smaller limit: the first of the same order
+  ASSERT_EQ(follower.indices().size(), 10u);
+  EXPECT_TRUE(std::equal(follower.indices().begin(), follower.indices().end(), first30.begin()));
 
-  options.maxPatches = 1000;
-  PatchFollower all(options, kHalfSize);
-  all.setReference(kps, kImage);
+  PatchFollower all = gridFollower(kps, 1000);
   FollowPrediction shifted;
   shifted.H = cv::Matx33d(1, 0, -25, 0, 1, 0, 0, 0, 1); // 25 px left: the first column (u = 20…50) reaches the border
   all.select(shifted, kImage);
-  const double reach = kHalfSize + 2.5 + options.marginPx;
+  const double reach = kHalfSize + 2.5 + FollowOptions().marginPx;
   for (std::size_t k = 0; k < all.indices().size(); ++k) {
     const PatchGuess &g = all.guesses()[k];
     EXPECT_GE(g.c.x - reach, 0.0);
@@ -94,10 +101,7 @@ TEST(PatchFollower, SelectsInsideTheImageWithinTheBudget)
 TEST(PatchFollower, FollowedPointsMoveFromWhereTheyWere)
 {
   const std::vector<cv::KeyPoint> kps = gridKeypoints();
-  FollowOptions options;
-  options.maxPatches = 1000;
-  PatchFollower follower(options, kHalfSize);
-  follower.setReference(kps, kImage);
+  PatchFollower follower = gridFollower(kps, 1000);
   follower.select(FollowPrediction(), kImage);
 
   // frame 1: keypoint 0 returned at (100, 50) with a zoomed local map
@@ -132,10 +136,7 @@ TEST(PatchFollower, FollowedPointsMoveFromWhereTheyWere)
 TEST(PatchFollower, ResetForgets)
 {
   const std::vector<cv::KeyPoint> kps = gridKeypoints();
-  FollowOptions options;
-  options.maxPatches = 1000;
-  PatchFollower follower(options, kHalfSize);
-  follower.setReference(kps, kImage);
+  PatchFollower follower = gridFollower(kps, 1000);
   EXPECT_FALSE(follower.hasFrame());
   RefinedPatch p;
   p.c = cv::Point2d(100.0, 50.0);

@@ -127,7 +127,12 @@ struct MatchStats
   */
   double predictionErrorPx = -1.0;
 
-  // photometric refinement (MatchOptions::refine; all 0/false when it is off)
+  /*
+    photometric refinement (MatchOptions::refine; all 0/false when it is off). On a followed frame the alignment is
+    the refinement: refined = inliers = the returned correspondences, refineRejected = the candidates the alignment
+    refused (followCandidates − followAligned), and refineStatus counts every candidate's outcome (its Refined entry
+    is followAligned, before verification).
+  */
   std::size_t refined = 0;        //!< verified matches the refinement accepted (= returned unless #refineFallback)
   std::size_t refineRejected = 0; //!< verified matches it rejected (#inliers − #refined)
   //! Outcome of every verified match, indexed by static_cast<std::size_t>(RefineStatus) (Refined: = #refined).
