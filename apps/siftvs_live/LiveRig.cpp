@@ -66,7 +66,7 @@ VideoSource::VideoSource(const std::string &path, vpImage<unsigned char> &first)
   m_reader.setFileName(path);
   vpImage<vpRGBa> colour;
   m_reader.open(colour); // reads the first frame; the first acquire() returns it again
-  vpImageConvert::convert(colour, first);
+  vpImageConvert::convert(colour, first, 1);
   width = m_reader.getWidth();
   height = m_reader.getHeight();
   init = true;
@@ -77,7 +77,9 @@ VideoSource::VideoSource(const std::string &path, vpImage<unsigned char> &first)
 void VideoSource::acquire(vpImage<unsigned char> &I)
 {
   acquire(m_colour);
-  vpImageConvert::convert(m_colour, I);
+  // one thread: ViSP's OpenMP team spins for milliseconds after a conversion, on the cores the alignment's threads
+  // need (measured on 2 cores: 5.9 ms of perception and control a frame against 3.2 ms)
+  vpImageConvert::convert(m_colour, I, 1);
 }
 
 

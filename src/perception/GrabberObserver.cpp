@@ -57,7 +57,8 @@ void GrabberObserver::acquire()
   try {
     if (m_options.colour) {
       m_grabber.acquire(m_colour);
-      vpImageConvert::convert(m_colour, m_gray);
+      // one thread: ViSP's OpenMP team would spin after the conversion, on the cores the alignment's threads need
+      vpImageConvert::convert(m_colour, m_gray, 1);
     }
     else {
       m_grabber.acquire(m_gray);
