@@ -33,7 +33,8 @@ std::string scenePath(SceneKind kind)
   const char *file = kind == SceneKind::Katana       ? "scene_katana.xml"
                      : kind == SceneKind::FreeCamera ? "scene_free_camera.xml"
                      : kind == SceneKind::Objects    ? "scene_objects.xml"
-                                                     : "scene_poster.xml";
+                     : kind == SceneKind::Poster     ? "scene_poster.xml"
+                                                     : "scene_tabletop.xml";
   return (std::filesystem::path(defaultModelsDir()) / file).string();
 }
 

@@ -19,7 +19,8 @@ enum class SceneKind
   Katana,     //!< scene_katana.xml: Katana 6M180 with eye-in-hand camera
   FreeCamera, //!< scene_free_camera.xml: mocap-driven free-flying camera
   Objects,    //!< scene_objects.xml: boxes and cylinders on the target, Katana and free camera
-  Poster      //!< scene_poster.xml: a 0.8 x 0.6 m poster, a free 640x480 camera 0.60 m above it (the look-at protocol)
+  Poster,     //!< scene_poster.xml: a 0.8 x 0.6 m poster, a free 640x480 camera 0.60 m above it (the look-at protocol)
+  Tabletop    //!< scene_tabletop.xml: ten distinct objects 3-28 cm tall on a table, the same free camera 0.50 m above the goal
 };
 
 /*!

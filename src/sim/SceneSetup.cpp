@@ -64,6 +64,9 @@ std::string resolveScenePath(const std::string &scene)
   if (scene == "poster") {
     return scenePath(SceneKind::Poster);
   }
+  if (scene == "tabletop") {
+    return scenePath(SceneKind::Tabletop);
+  }
   return scene;
 }
 

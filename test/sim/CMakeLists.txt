@@ -14,6 +14,7 @@ set(_sim_tests
   free_camera
   katana_arm
   katana_robot
+  tabletop_scene
 )
 foreach(_name IN LISTS _sim_tests)
   siftvs_add_gtest(test_sim_${_name}
@@ -79,6 +80,11 @@ if(SIFTVS_SYSTEM_PYTHON3)
       COMMAND ${SIFTVS_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make_texture.py --check
               ${PROJECT_SOURCE_DIR}/models/assets/target_texture.png)
     set_tests_properties(sim_texture_is_reproducible PROPERTIES LABELS sim TIMEOUT 60)
+    # and the tabletop's object textures what scripts/make_object_textures.py generates
+    add_test(NAME sim_object_textures_are_reproducible
+      COMMAND ${SIFTVS_SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/make_object_textures.py --check
+              ${PROJECT_SOURCE_DIR}/models/assets/tabletop)
+    set_tests_properties(sim_object_textures_are_reproducible PROPERTIES LABELS sim TIMEOUT 60)
   else()
     message(STATUS "siftvs: ${SIFTVS_SYSTEM_PYTHON3} has no numpy; sim_texture_is_reproducible not added")
   endif()
