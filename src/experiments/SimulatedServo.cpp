@@ -68,7 +68,9 @@ SimulatedServo::SimulatedServo(const SimulatedServoSpec &spec)
       throw Exception(Exception::Code::InvalidArgument,
                       "the texture perturbation: the scene's target has no texture to perturb");
     }
-    m_cleanTexture = m_scene.targetTexture(); // after the reference image
+    for (const int id : m_scene.objectTextureIds()) { // the target's first; after the reference image
+      m_cleanTextures.emplace_back(id, m_scene.texture(id));
+    }
   }
 }
 
@@ -79,9 +81,17 @@ void SimulatedServo::perturbTexture(unsigned int seed)
   if (m_perturbations.texture == TexturePerturbation::None || m_textureSeed == static_cast<long long>(seed)) {
     return;
   }
+  // every object's texture drawn anew, each from its own seed; the target's draw is the one logged
   const unsigned int textureSeed = runPerturbationSeed(m_perturbations.seed, seed);
-  m_textureDraw = experiments::perturbTexture(m_cleanTexture, m_perturbations.texture, textureSeed, m_perturbedTexture);
-  m_scene.setTargetTexture(m_perturbedTexture); // the model's and the renderer's
+  for (std::size_t k = 0; k < m_cleanTextures.size(); ++k) {
+    const auto &[id, clean] = m_cleanTextures[k];
+    const TexturePerturbationDraw draw = experiments::perturbTexture(
+        clean, m_perturbations.texture, textureSeed + 7919U * static_cast<unsigned int>(k), m_perturbedTexture);
+    if (k == 0) {
+      m_textureDraw = draw;
+    }
+    m_scene.setTexture(id, m_perturbedTexture); // the model's and the renderer's
+  }
   m_textureSeed = static_cast<long long>(seed);
 }
 

@@ -1,5 +1,6 @@
 #include <siftvs/sim/SceneSetup.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <siftvs/Exception.h>
@@ -168,6 +169,51 @@ void SceneSetup::setTargetTexture(const cv::Mat &image)
   const int texture = targetTextureId(*m_model);
   replaceTexture(*m_model->model(), texture, image);
   m_renderer->uploadTexture(texture);
+}
+
+
+// the target's, then each textured non-plane geom's, once
+std::vector<int> SceneSetup::objectTextureIds() const
+{
+  const mjModel *m = m_model->model();
+  std::vector<int> ids{targetTextureId(*m_model)};
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int material = m->geom_matid[g];
+    const int texture = material >= 0 ? m->mat_texid[material] : -1;
+    if (texture >= 0 && m->geom_type[g] != mjGEOM_PLANE && std::find(ids.begin(), ids.end(), texture) == ids.end()) {
+      ids.push_back(texture);
+    }
+  }
+  return ids;
+}
+
+
+// an id MuJoCo knows, or InvalidArgument
+namespace
+{
+void requireTexture(const mjModel &m, int textureId)
+{
+  if (textureId < 0 || textureId >= m.ntex) {
+    throw Exception(Exception::Code::InvalidArgument, "texture id " + std::to_string(textureId) + " is not one of the " +
+                                                          std::to_string(m.ntex) + " textures of the model");
+  }
+}
+} // namespace
+
+
+cv::Mat SceneSetup::texture(int textureId) const
+{
+  requireTexture(*m_model->model(), textureId);
+  return textureImage(*m_model->model(), textureId);
+}
+
+
+// the model's texels, then the renderer's copy of them
+void SceneSetup::setTexture(int textureId, const cv::Mat &image)
+{
+  requireTexture(*m_model->model(), textureId);
+  replaceTexture(*m_model->model(), textureId, image);
+  m_renderer->uploadTexture(textureId);
 }
 
 

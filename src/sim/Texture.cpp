@@ -17,12 +17,12 @@ namespace siftvs::sim
 namespace
 {
 
-// Throws unless texId names a 2d texture of m.
+// Throws unless texId names a 2d or cube texture of m (a cube's six faces are stored as one width × 6·width image).
 void checkTexture(const mjModel &m, int texId)
 {
-  if (texId < 0 || texId >= m.ntex || m.tex_type[texId] != mjTEXTURE_2D) {
+  if (texId < 0 || texId >= m.ntex || (m.tex_type[texId] != mjTEXTURE_2D && m.tex_type[texId] != mjTEXTURE_CUBE)) {
     throw Exception(Exception::Code::InvalidArgument,
-                    "siftvs::sim::replaceTexture: texture id " + std::to_string(texId) + " is not a 2d texture");
+                    "siftvs::sim::replaceTexture: texture id " + std::to_string(texId) + " is not a 2d or cube texture");
   }
 }
 

@@ -20,11 +20,12 @@ namespace siftvs::sim
 {
 
 /*!
-  \brief Overwrites 2d texture texId of m with an image (8-bit grey, BGR or BGRA, as OpenCV stores it).
+  \brief Overwrites 2d or cube texture texId of m with an image (8-bit grey, BGR or BGRA, as OpenCV stores it).
+  A cube texture is its six faces stacked, width × 6·width, as MuJoCo holds it.
 
   The image is resized to the texture's width x height (area averaging when shrinking, bilinear
   when enlarging), so its aspect ratio is not kept: the image covers the textured face exactly.
-  \throws siftvs::Exception InvalidArgument if texId is not a 2d texture or the image is empty or
+  \throws siftvs::Exception InvalidArgument if texId is not a 2d or cube texture or the image is empty or
           not 8-bit with 1, 3 or 4 channels
 */
 void replaceTexture(mjModel &m, int texId, const cv::Mat &image);
@@ -37,7 +38,7 @@ void replaceTexture(mjModel &m, int texId, const cv::Mat &image);
 */
 void replaceTexture(mjModel &m, int texId, const std::string &imagePath);
 
-//! Copy of 2d texture texId of m as a BGR cv::Mat (top row first), e.g. to compare with a file.
+//! Copy of 2d or cube texture texId of m (a cube's faces stacked) as a BGR cv::Mat (top row first), e.g. to compare with a file.
 cv::Mat textureImage(const mjModel &m, int texId);
 
 } // namespace siftvs::sim

@@ -1,15 +1,19 @@
 // The tabletop scene: it loads and renders, no two objects share a texture, and the reference view sees
 // the goal and at least three other objects.
+#include <siftvs/Exception.h>
 #include <siftvs/sim/Model.h>
 #include <siftvs/sim/Renderer.h>
 #include <siftvs/sim/Scene.h>
+#include <siftvs/sim/SceneSetup.h>
 
 #include "ModelPaths.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -171,6 +175,45 @@ TEST(TabletopScene, ReferenceViewSeesTheGoalAndOtherObjects)
   const double widthFraction = 2.0 * target.halfWidth / cMo[2][3] * camera.get_px() / 640.0;
   EXPECT_GT(widthFraction, 0.3);
   EXPECT_LT(widthFraction, 0.45);
+}
+
+} // namespace
+
+namespace
+{
+
+using siftvs::sim::SceneSetup;
+using siftvs::sim::SceneSpec;
+
+TEST(TabletopScene, EveryObjectsTextureCanBeReplaced)
+{
+  SceneSetup tabletop(SceneSpec{"tabletop", "", "", siftvs::sim::RenderOptions{160, 120, false, 2000}});
+  const std::vector<int> ids = tabletop.objectTextureIds();
+  ASSERT_EQ(ids.size(), 10U); // the target's and nine objects' (the mug's handle shares the mug's)
+  EXPECT_EQ(ids.front(), tabletop.target().textureId);
+  EXPECT_EQ(std::set<int>(ids.begin(), ids.end()).size(), ids.size());
+
+  // a cube texture replaced by black: the rendered reference view darkens
+  const int tallBox = tabletop.model().id(mjOBJ_TEXTURE, "tall_box");
+  ASSERT_NE(std::find(ids.begin(), ids.end(), tallBox), ids.end());
+  vpImage<unsigned char> before, after;
+  tabletop.model().resetToKeyframe(siftvs::sim::names::kReferenceKey);
+  tabletop.renderer().renderGray(tabletop.model().data(), tabletop.cameraId(), before);
+  const cv::Mat clean = tabletop.texture(tallBox);
+  EXPECT_EQ(clean.rows, 6 * clean.cols); // a cube's faces, stacked
+  tabletop.setTexture(tallBox, cv::Mat(clean.size(), clean.type(), cv::Scalar::all(0)));
+  tabletop.renderer().renderGray(tabletop.model().data(), tabletop.cameraId(), after);
+  double sumBefore = 0.0, sumAfter = 0.0;
+  for (unsigned k = 0; k < before.getSize(); ++k) {
+    sumBefore += before.bitmap[k];
+    sumAfter += after.bitmap[k];
+  }
+  EXPECT_LT(sumAfter, sumBefore);
+  EXPECT_THROW(tabletop.texture(-1), siftvs::Exception);
+  EXPECT_THROW(tabletop.setTexture(1000, clean), siftvs::Exception);
+
+  SceneSetup poster(SceneSpec{"poster", "", "", siftvs::sim::RenderOptions{160, 120, false, 2000}});
+  EXPECT_EQ(poster.objectTextureIds(), std::vector<int>{poster.target().textureId}); // its floor is a plane
 }
 
 } // namespace

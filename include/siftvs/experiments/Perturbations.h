@@ -37,8 +37,9 @@ struct Perturbations
       handEye; //!< the Katana's belief of its camera mount, off by this (mm, deg; KatanaOptions::cMcBelieved; a free camera has no hand-eye transform and ignores it)
   double wrongMatches = 0.0; //!< fraction of the verified correspondences made wrong
   /*!
-    The target's texture as the current frames see it, drawn anew for each run from the clean one
-    (the reference image's) by perturbTexture() with the run's perturbation seed (TexturePerturbation.h)
+    The objects' textures as the current frames see them (the target's and every other textured object's,
+    sim::SceneSetup::objectTextureIds()), each drawn anew for each run from its clean one (the reference
+    image's) by perturbTexture() with a seed of its own from the run's perturbation seed (TexturePerturbation.h)
   */
   TexturePerturbation texture = TexturePerturbation::None;
   unsigned int seed = 1; //!< of the noise, the wrong matches and the texture

@@ -7,6 +7,7 @@
 #define SIFTVS_EXPERIMENTS_SIMULATEDSERVO_H
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <siftvs/control/ControllerFactory.h>
@@ -109,14 +110,16 @@ private:
   std::unique_ptr<control::Robot> m_robot;
   perception::SiftMatcher m_matcher;
   RenderedObserver m_observer;
-  //! Perturbations::texture: the target's texture for the run of \p seed (kept when it is already that one).
+  //! Perturbations::texture: every object's texture for the run of \p seed (kept when it is already that one).
   void perturbTexture(unsigned int seed);
 
   Perturbations m_perturbations;
   vpHomogeneousMatrix m_wMcRef;
   double m_Zstar = 0.0;
   std::shared_ptr<const vpImage<unsigned char>> m_referenceImage;
-  cv::Mat m_cleanTexture;       // the reference image's texture (with Perturbations::texture only)
+  //! the reference image's textures of the objects (SceneSetup::objectTextureIds(), the target's first; with
+  //! Perturbations::texture only)
+  std::vector<std::pair<int, cv::Mat>> m_cleanTextures;
   cv::Mat m_perturbedTexture;   // scratch for the run's
   long long m_textureSeed = -1; // the run seed of the texture now in the model, -1 for the clean one
   TexturePerturbationDraw m_textureDraw;

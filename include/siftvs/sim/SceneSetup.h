@@ -155,6 +155,21 @@ public:
   */
   void setTargetTexture(const cv::Mat &image);
 
+  /*!
+    \brief The textures of the objects one looks at: the target's first, then every other texture on the
+    material of a geom that is not a plane (boxes, cylinders, ...: a floor plane's is left out), each once,
+    in the order of the geoms. The poster scene has only the target's; the tabletop, one per object.
+  */
+  std::vector<int> objectTextureIds() const;
+
+  //! A copy of texture \p textureId as the model holds it now (as targetTexture(); a cube texture's six faces
+  //! stacked, top face first). \throw siftvs::Exception InvalidArgument for an id that is not a texture.
+  cv::Mat texture(int textureId) const;
+
+  //! Replaces texture \p textureId by \p image and uploads it, as setTargetTexture() the target's.
+  //! \throw siftvs::Exception InvalidArgument for an id that is not a texture, or a bad image.
+  void setTexture(int textureId, const cv::Mat &image);
+
 private:
   SceneSpec m_spec;
   std::unique_ptr<Model> m_model;
