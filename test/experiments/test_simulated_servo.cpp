@@ -190,3 +190,33 @@ TEST(SimulatedServo, PhotometricNeedsAnImageTheIdealObserverDoesNotHave)
 
 } // namespace
 } // namespace siftvs::experiments
+
+namespace siftvs::experiments
+{
+namespace
+{
+
+// The tabletop's relief: the defaults (homography on the goal's top face, Z*) bring a look-at-like start, 0.3 m
+// 0.19 m and 45° off (the camera looking at the goal, cans and boxes in parallax around it), within the strict rule.
+TEST(SimulatedServo, DefaultsConvergeOnTheTabletop)
+{
+  SimulatedServoSpec spec;
+  spec.scene = sim::SceneSpec{"tabletop", "", "", sim::RenderOptions{640, 480, false, 2000}};
+  SimulatedServo servo(spec);
+  EXPECT_NEAR(servo.desiredDepth(), 0.50, 1e-6);
+  control::ControllerConfig config = control::configFor(control::Method::parse("decoupled:full"), {});
+  config.dof = 6;
+  const auto controller = servo.makeController(config);
+  control::LoopOptions options;
+  options.maxIterations = 200;
+  control::RunScorer scorer;
+  const control::LoopOutcome o =
+      servo.run(sim::Displacement{-150, 100, -50, 10, 15, 40}, *controller, options, {&scorer});
+  EXPECT_EQ(o.reason, control::StopReason::Settled) << o.message;
+  EXPECT_LT(1e3 * scorer.score().finalTranslation, 0.5);
+  EXPECT_LT(scorer.score().finalRotation * 180.0 / M_PI, 0.5);
+  EXPECT_TRUE(scorer.score().strictSuccess);
+}
+
+} // namespace
+} // namespace siftvs::experiments
