@@ -66,6 +66,12 @@ void requireViews(const std::vector<KeyView> &views, std::size_t goal)
     if (!(std::isfinite(v.desiredDepth) && v.desiredDepth > 0.0)) {
       fail(Exception::Code::InvalidArgument, "view " + std::to_string(i) + ": Z* must be positive and finite");
     }
+    for (std::size_t j = 0; j < i && !v.label.empty(); ++j) {
+      if (views[j].label == v.label) {
+        fail(Exception::Code::InvalidArgument,
+             "views " + std::to_string(j) + " and " + std::to_string(i) + " are both labelled '" + v.label + "'");
+      }
+    }
   }
 }
 
@@ -265,6 +271,9 @@ std::shared_ptr<const VisualMemory> VisualMemory::load(const std::string &direct
         view.plane = PlaneDepth{finiteNumber(a.at(0), "plane", where), finiteNumber(a.at(1), "plane", where),
                                 finiteNumber(a.at(2), "plane", where)};
       }
+      if (v.contains("label") && !v.at("label").is_null()) {
+        view.label = v.at("label").get<std::string>();
+      }
       if (view.image.getWidth() != width || view.image.getHeight() != height) {
         fail(Exception::Code::InvalidArgument, where + ": " + v.at("image").get<std::string>() + " is not " +
                                                    std::to_string(width) + "x" + std::to_string(height));
@@ -320,7 +329,8 @@ void VisualMemory::save(const std::string &directory) const
         {{"image", imageName(i)},
          {"desired_depth_m", v.desiredDepth},
          {"wMc", v.wMc ? poseJson(*v.wMc) : nlohmann::json(nullptr)},
-         {"plane", v.plane ? nlohmann::json::array({v.plane->A, v.plane->B, v.plane->C}) : nlohmann::json(nullptr)}});
+         {"plane", v.plane ? nlohmann::json::array({v.plane->A, v.plane->B, v.plane->C}) : nlohmann::json(nullptr)},
+         {"label", v.label.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.label)}});
   }
   nlohmann::json links = nlohmann::json::array();
   for (const control::ViewLink &l : m_graph.links()) {
@@ -407,6 +417,55 @@ std::vector<double> VisualMemory::scaleDepths(const MatchOptions &match) const
     }
   }
   return depth;
+}
+
+
+// the first (the only) view with that label
+std::size_t VisualMemory::viewLabelled(const std::string &label) const
+{
+  if (label.empty()) {
+    fail(Exception::Code::InvalidArgument, "viewLabelled: an empty label names no view");
+  }
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    if (m_views[i].label == label) {
+      return i;
+    }
+  }
+  const std::vector<std::string> known = labels();
+  std::string list;
+  for (const std::string &l : known) {
+    list += (list.empty() ? "" : ", ") + l;
+  }
+  fail(Exception::Code::InvalidArgument, "no key view is labelled '" + label + "' (" +
+                                             (known.empty() ? std::string("the memory has no labels")
+                                                            : "the labels are: " + list) +
+                                             ")");
+}
+
+
+// in view order
+std::vector<std::string> VisualMemory::labels() const
+{
+  std::vector<std::string> out;
+  for (const KeyView &v : m_views) {
+    if (!v.label.empty()) {
+      out.push_back(v.label);
+    }
+  }
+  return out;
+}
+
+
+// a copy with another goal (references and graph shared or copied: neither depends on the goal)
+std::shared_ptr<const VisualMemory> VisualMemory::withGoal(std::size_t goal) const
+{
+  if (goal >= m_views.size()) {
+    fail(Exception::Code::InvalidArgument,
+         "withGoal: view " + std::to_string(goal) + " out of range (" + std::to_string(m_views.size()) + " views)");
+  }
+  std::shared_ptr<VisualMemory> memory(new VisualMemory(*this));
+  memory->m_goal = goal;
+  return memory;
 }
 
 

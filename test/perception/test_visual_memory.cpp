@@ -275,6 +275,58 @@ TEST(VisualMemory, BuildRefusesWhatItCannotUse)
 }
 
 
+TEST(VisualMemory, SeveralGoalsByLabel)
+{
+  const Strip s;
+  std::vector<KeyView> views = s.views();
+  views[0].label = "pick";
+  views[2].label = "place";
+  const auto memory = VisualMemory::build(views, 2, s.cam);
+  EXPECT_EQ(memory->labels(), (std::vector<std::string>{"pick", "place"}));
+  EXPECT_EQ(memory->viewLabelled("pick"), 0u);
+  EXPECT_EQ(memory->viewLabelled("place"), 2u);
+
+  // another goal, the rest shared
+  const auto toPick = memory->withGoal(memory->viewLabelled("pick"));
+  EXPECT_EQ(toPick->goal(), 0u);
+  EXPECT_EQ(memory->goal(), 2u) << "the memory itself keeps its goal";
+  EXPECT_EQ(toPick->reference(1).get(), memory->reference(1).get());
+  EXPECT_EQ(toPick->graph().links().size(), memory->graph().links().size());
+  EXPECT_THROW(memory->withGoal(4), Exception);
+
+  // a label no view has: the error names the ones there are
+  try {
+    memory->viewLabelled("mug");
+    ADD_FAILURE() << "an unknown label was accepted";
+  }
+  catch (const Exception &e) {
+    EXPECT_EQ(e.code(), Exception::Code::InvalidArgument);
+    EXPECT_NE(e.getStringMessage().find("no key view is labelled 'mug' (the labels are: pick, place)"),
+              std::string::npos)
+        << e.getStringMessage();
+  }
+  EXPECT_THROW(memory->viewLabelled(""), Exception);
+  const auto unlabelled = VisualMemory::build(s.views(), 0, s.cam);
+  EXPECT_TRUE(unlabelled->labels().empty());
+  try {
+    unlabelled->viewLabelled("pick");
+    ADD_FAILURE() << "a memory without labels found one";
+  }
+  catch (const Exception &e) {
+    EXPECT_NE(e.getStringMessage().find("the memory has no labels"), std::string::npos) << e.getStringMessage();
+  }
+
+  // saved and loaded with their labels; two views of one label refused
+  const std::filesystem::path dir = freshDirectory("labels");
+  memory->save(dir.string());
+  const auto loaded = VisualMemory::load(dir.string());
+  EXPECT_EQ(loaded->labels(), memory->labels());
+  EXPECT_EQ(loaded->view(1).label, "");
+  views[1].label = "pick";
+  EXPECT_THROW(VisualMemory::build(views, 2, s.cam), Exception);
+}
+
+
 TEST(DesiredPlaneFromPoses, TheGoalsPlaneInTheKeyViewsFrame)
 {
   const vpHomogeneousMatrix wMgoal(0.2, 0.1, 0.0, 0.0, 0.0, 0.0);

@@ -39,6 +39,9 @@ struct KeyView
   double desiredDepth = 0.0;              //!< Z*, m, > 0
   std::optional<vpHomogeneousMatrix> wMc; //!< the camera pose the arm reported at the teach (world frame, m), if known
   std::optional<PlaneDepth> plane;        //!< the target's plane in this view's camera frame (1/m), if known
+  //! A name a program selects this view by as its goal (VisualMemory::viewLabelled()), e.g. "mug"; empty: none.
+  //! Unique within a memory.
+  std::string label;
 };
 
 /*!
@@ -48,7 +51,7 @@ struct KeyView
   build() matches every pair of views in full (ratio test, mutual check, geometric verification, as
   SiftMatcher does for a first frame) and links the pairs that give at least MatchOptions::minMatches
   correspondences; the link's inlier ratio is verified / mutual matches. save() writes a directory: one
-  PNG per view (view_000.png, ...) and memory.json (intrinsics, image size, goal, each view's Z* and pose,
+  PNG per view (view_000.png, ...) and memory.json (intrinsics, image size, goal, each view's Z*, pose and label,
   the links); load() reads it back and extracts the references again (the graph is read, not rebuilt).
 
   Immutable once made; shareable between threads (as a `std::shared_ptr<const VisualMemory>`).
@@ -93,6 +96,19 @@ public:
   const KeyView &view(std::size_t i) const;
   //! The view the servo ends at.
   std::size_t goal() const { return m_goal; }
+  /*!
+    \brief The view labelled \p label (KeyView::label), to servo to it: `memory->withGoal(memory->viewLabelled("mug"))`.
+    \throw siftvs::Exception (InvalidArgument) for an empty label or one no view has, naming the labels there are.
+  */
+  std::size_t viewLabelled(const std::string &label) const;
+  //! The labels of the views that have one, in view order.
+  std::vector<std::string> labels() const;
+  /*!
+    \brief The same memory (images, references and graph shared) with view \p goal as the goal: several goals
+    taught in one memory, one route planned to each (a pick then a place), without a new teach.
+    \throw siftvs::Exception (InvalidArgument) for a view out of range.
+  */
+  std::shared_ptr<const VisualMemory> withGoal(std::size_t goal) const;
   //! Which views match (a node per view).
   const control::ViewGraph &graph() const { return m_graph; }
   //! The reference of view \p i, for SiftMatcher (\throw siftvs::Exception InvalidArgument out of range).
