@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 #include <visp3/core/vpImageConvert.h>
+#include <visp3/core/vpThetaUVector.h>
 
 #include <siftvs/Exception.h>
 #include <siftvs/perception/SiftMatcher.h>
@@ -171,19 +172,42 @@ std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomog
 
 // render each reachable ring pose, then link them; Z* from the teach poses or the SIFT scales
 std::shared_ptr<const perception::VisualMemory> teachRingViews(SimulatedServo &servo, const SimulatedServoSpec &spec,
-                                                               const RingViews &rings, KeyViewDepth depth)
+                                                               const RingViews &rings, KeyViewDepth depth,
+                                                               const std::vector<GoalView> &goals)
 {
   const vpHomogeneousMatrix &wMgoal = servo.referencePose();
   const vpHomogeneousMatrix cdMo = wMgoal.inverse() * servo.scene().target().wMo;
+  std::vector<vpHomogeneousMatrix> poses = ringPoses(rings, cdMo);
+  std::vector<std::string> labels(poses.size());
+  std::size_t next = 1; // the labelled goals go right after the goal view, which keeps index 0
+  for (const GoalView &g : goals) {
+    if (g.label.empty()) {
+      throw Exception(Exception::Code::InvalidArgument, "teachRingViews: a goal view without a label");
+    }
+    const vpHomogeneousMatrix cdMk = sim::displacementToPose(g.pose);
+    if (cdMk.getTranslationVector().frobeniusNorm() == 0.0 && vpThetaUVector(cdMk).getTheta() == 0.0) {
+      labels[0] = g.label; // the reference view itself
+      continue;
+    }
+    poses.insert(poses.begin() + static_cast<std::ptrdiff_t>(next), cdMk);
+    labels.insert(labels.begin() + static_cast<std::ptrdiff_t>(next), g.label);
+    ++next;
+  }
   std::vector<perception::KeyView> views;
-  for (const vpHomogeneousMatrix &cdMk : ringPoses(rings, cdMo)) {
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const vpHomogeneousMatrix &cdMk = poses[k];
     if (!servo.moveToStart(sim::poseToDisplacement(cdMk))) {
+      if (!labels[k].empty()) {
+        throw Exception(Exception::Code::InvalidArgument,
+                        "teachRingViews: the robot cannot reach goal view '" + labels[k] + "'");
+      }
       continue; // the robot cannot teach this one
     }
     perception::KeyView view;
     const vpHomogeneousMatrix wMk = servo.scene().cameraPose(); // what the robot reports
     vpImageConvert::convert(servo.observer().renderGray(false), view.image);
-    if (!views.empty() && !textured(view.image, servo.controllerIntrinsics(), spec)) {
+    view.label = labels[k];
+    if (!views.empty() && view.label.empty() && !textured(view.image, servo.controllerIntrinsics(), spec)) {
       continue; // a view that sees too little of the scene (beside an object, past the card) teaches nothing
     }
     view.wMc = wMk;

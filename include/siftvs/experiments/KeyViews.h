@@ -73,15 +73,29 @@ std::string toString(const RingViews &rings);
 std::vector<vpHomogeneousMatrix> ringPoses(const RingViews &rings, const vpHomogeneousMatrix &cdMo);
 
 /*!
+  \brief A goal taught by name: the camera at \p pose from the reference pose (mm, deg, the reference camera's
+  frame; a zero displacement names the reference view itself), its view labelled \p label.
+*/
+struct GoalView
+{
+  std::string label;      //!< KeyView::label, non-empty
+  sim::Displacement pose; //!< from the reference pose
+};
+
+/*!
   \brief Teaches a memory in \p servo's scene: moves the robot to each ring pose it can reach, renders the
   clean view as the reference image is rendered (a view with fewer keypoints than a reference needs is left
   out, as are the poses the robot cannot reach), sets its Z* by \p depth, and
   builds the memory with \p servo's intrinsics and SIFT / matching settings; the goal view is the
-  reference pose's. The robot is left at the reference pose.
-  \throw siftvs::Exception as perception::VisualMemory::build().
+  reference pose's. \p goals adds labelled views (after the goal view, in their order; the rings stay about
+  the reference view's target): other goals a program may select (VisualMemory::viewLabelled(), withGoal()),
+  their Z* and plane from the teach poses as the rings'. The robot is left at the reference pose.
+  \throw siftvs::Exception as perception::VisualMemory::build(); (InvalidArgument) for a goal without a label
+  or whose pose the robot cannot reach.
 */
 std::shared_ptr<const perception::VisualMemory> teachRingViews(SimulatedServo &servo, const SimulatedServoSpec &spec,
-                                                               const RingViews &rings, KeyViewDepth depth);
+                                                               const RingViews &rings, KeyViewDepth depth,
+                                                               const std::vector<GoalView> &goals = {});
 
 /*!
   \brief The simulated camera over a memory: each capture renders \p servo's servo camera as
