@@ -1,5 +1,6 @@
 #include <siftvs/control/RouteFollower.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -134,6 +135,10 @@ public:
     m_candidates = m_views.localize();
     times.match += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     m_route = planRoute(m_views.graph(), m_candidates, m_views.goal(), m_cost).views;
+    if (m_route.empty() && std::any_of(m_candidates.begin(), m_candidates.end(),
+                                       [this](const ViewCandidate &c) { return c.view == m_views.goal(); })) {
+      m_route = {m_views.goal()}; // it verified as a single reference's first frame does: never worse than it alone
+    }
     if (m_route.empty()) {
       throw Exception(Exception::Code::TooFewCorrespondences,
                       m_candidates.empty() ? std::string("no key view matches the first image")
@@ -159,7 +164,15 @@ public:
     else {
       m_views.capture();
     }
-    m_views.observe(m_route[m_leg], out);
+    try {
+      m_views.observe(m_route[m_leg], out);
+    }
+    catch (const Exception &e) {
+      if (e.code() != Exception::Code::TooFewCorrespondences || !handOverAtOnce(out, times)) {
+        throw;
+      }
+      return;
+    }
     m_stats = m_views.lastStats();
     addTimes(times, m_stats.times);
     m_nextMatched = false;
@@ -176,6 +189,41 @@ public:
       addTimes(times, m_views.lastStats().times);
     }
     m_stats.times = times;
+  }
+
+  //! The current view lost its matches near it or during a blend: when the next view matches, it becomes the
+  //! current one at once (its correspondences into \p out) and true; else false (the loss stops the run).
+  bool handOverAtOnce(Correspondences &out, StageTimes &times)
+  {
+    if (!hasNext() || !(m_near || m_blendStep > 0)) {
+      return false;
+    }
+    try {
+      m_views.observe(m_route[m_leg + 1], out);
+    }
+    catch (const Exception &e) {
+      if (e.code() != Exception::Code::TooFewCorrespondences) {
+        throw;
+      }
+      return false;
+    }
+    if (out.size() < m_handOver.minMatches) {
+      return false;
+    }
+    if (m_blendStep == 0) {
+      m_handOvers.push_back(HandOver{m_route[m_leg], m_route[m_leg + 1], m_iteration, m_iteration});
+    }
+    else {
+      m_handOvers.back().end = m_iteration;
+    }
+    m_blendStep = 0;
+    ++m_leg;
+    m_near = false;
+    m_nextMatched = false;
+    m_stats = m_views.lastStats();
+    addTimes(times, m_stats.times);
+    m_stats.times = times;
+    return true;
   }
 
   //! The current view's twist, blended with the next's at a hand-over.

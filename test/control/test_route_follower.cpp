@@ -378,3 +378,53 @@ TEST(RouteFollower, RefusesBadSettings)
 
 } // namespace
 } // namespace siftvs::control
+
+namespace siftvs::control
+{
+namespace
+{
+
+TEST(RouteFollower, NoRouteButTheGoalVerifiedServoesToTheGoalAlone)
+{
+  Fixture fx;
+  fx.views.candidates = {{0, 10, 0.8}}; // the goal, below minStartMatches: what one reference would servo from
+  RouteFollower f(fx.views, fx.factory());
+  drive(f, 1);
+  EXPECT_EQ(f.route(), std::vector<std::size_t>{0});
+  EXPECT_EQ(f.currentView(), 0u);
+}
+
+
+TEST(RouteFollower, AViewLostDuringABlendHandsOverAtOnceWhenTheNextMatches)
+{
+  Fixture fx;
+  fx.script = [](std::size_t view, int) { return along(view == 2 ? 0 : 1, 1e-4); }; // near from the first twist
+  // view 2 matches at captures 0 and 1 only; view 1 always
+  fx.views.matches = [](std::size_t view, int capture) { return view != 2 || capture <= 1 ? 100 : 0; };
+  HandOverOptions slow;
+  slow.blendIterations = 5; // the blend still running when view 2 is lost
+  RouteFollower f(fx.views, fx.factory(), RouteCost(), slow);
+  const std::vector<vpColVector> twists = drive(f, 3); // captures 0, 1 and 2, where view 2 is lost
+  EXPECT_EQ(f.currentView(), 1u);
+  ASSERT_EQ(f.handOvers().size(), 1u);
+  EXPECT_EQ(f.handOvers()[0].from, 2u);
+  EXPECT_EQ(f.handOvers()[0].to, 1u);
+  EXPECT_EQ(f.handOvers()[0].end, 2); // completed at the iteration view 2 was lost
+  EXPECT_DOUBLE_EQ(twists.back()[1], 1e-4);
+  EXPECT_DOUBLE_EQ(twists.back()[0], 0.0);
+
+  // not near and not blending: the loss still ends the run
+  Fixture far;
+  far.script = [](std::size_t view, int) { return along(view == 2 ? 0 : 1, 0.5); }; // 67 mm from view 2
+  far.views.matches = [](std::size_t view, int capture) { return view != 2 || capture <= 1 ? 100 : 0; };
+  RouteFollower g(far.views, far.factory());
+  Correspondences c;
+  for (int k = 0; k < 2; ++k) {
+    g.observer().observe(c);
+    g.controller().computeControlLaw(c);
+  }
+  EXPECT_THROW(g.observer().observe(c), Exception);
+}
+
+} // namespace
+} // namespace siftvs::control

@@ -61,9 +61,13 @@ struct HandOver
   TwistController for ServoLoop.
 
   On the first image of a run the follower localizes it (ViewObserver::localize()) and plans the route to
-  the goal (planRoute(), with a RouteCost); no candidate or no route ends the run as too few matches. Then
-  every iteration it matches the current key view of the route (and the next one near a hand-over,
-  HandOverOptions), and its controller turns those correspondences into the twist. Every decision comes
+  the goal (planRoute(), with a RouteCost). When no route exists but the goal view itself verified among the
+  candidates (as a single reference's first frame must), the route is the goal alone: the memory never starts
+  worse than its goal view would alone. No candidate, or no route and no goal, ends the run as too few
+  matches. Then every iteration it matches the current key view of the route (and the next one near a
+  hand-over, HandOverOptions), and its controller turns those correspondences into the twist. A key view that
+  loses its matches while it is nearly reached or during a blend hands over at once to the next one when that
+  one gives HandOverOptions::minMatches (the hand-over ends at that iteration); elsewhere the loss ends the run. Every decision comes
   from the images and the controllers' twists, none from ground truth.
 
   The controller of key view i is made by the factory given to the constructor, once, the first time a
