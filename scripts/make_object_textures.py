@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates the textures of the tabletop scene's objects (models/assets/tabletop/*.png).
+"""Generates the textures of the tabletop scenes' objects (models/assets/tabletop/*.png; b_*: the second arrangement).
 
 Each object gets its own texture, drawn from its own seed in one of several styles, so that no object's
 face repeats another's (a repeated face matches the wrong object). The styles borrow the printed look of
@@ -43,6 +43,17 @@ TEXTURES = (
     ("can_green", "stripes", 3701, 0.42, 3 * FACE, 2 * FACE),
     ("mug", "dots", 3801, 0.62, 3 * FACE, 2 * FACE),
     ("jar", "blotches", 3901, 0.15, 3 * FACE, 2 * FACE),
+    # the second arrangement (scene_tabletop_b.xml), kept aside while the first was tuned: other seeds and hues
+    ("b_goal_top", "cover", 4101, 0.52, 512, 384),
+    ("b_goal_box", "cover", 4102, 0.52, 3 * FACE, 2 * FACE),
+    ("b_cereal", "package", 4201, 0.12, 3 * FACE, 2 * FACE),
+    ("b_can", "stripes", 4301, 0.02, 3 * FACE, 2 * FACE),
+    ("b_tin", "dots", 4401, 0.30, 3 * FACE, 2 * FACE),
+    ("b_mug", "blotches", 4501, 0.85, 3 * FACE, 2 * FACE),
+    ("b_box", "package", 4601, 0.75, 3 * FACE, 2 * FACE),
+    ("b_jar", "dots", 4701, 0.45, 3 * FACE, 2 * FACE),
+    ("b_block", "stripes", 4801, 0.90, 3 * FACE, 2 * FACE),
+    ("b_magazine", "blotches", 4901, 0.60, 3 * FACE, 2 * FACE),
 )
 
 

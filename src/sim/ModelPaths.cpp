@@ -34,7 +34,8 @@ std::string scenePath(SceneKind kind)
                      : kind == SceneKind::FreeCamera ? "scene_free_camera.xml"
                      : kind == SceneKind::Objects    ? "scene_objects.xml"
                      : kind == SceneKind::Poster     ? "scene_poster.xml"
-                                                     : "scene_tabletop.xml";
+                     : kind == SceneKind::Tabletop   ? "scene_tabletop.xml"
+                                                     : "scene_tabletop_b.xml";
   return (std::filesystem::path(defaultModelsDir()) / file).string();
 }
 

@@ -68,6 +68,9 @@ std::string resolveScenePath(const std::string &scene)
   if (scene == "tabletop") {
     return scenePath(SceneKind::Tabletop);
   }
+  if (scene == "tabletop_b") {
+    return scenePath(SceneKind::TabletopB);
+  }
   return scene;
 }
 

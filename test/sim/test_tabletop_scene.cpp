@@ -1,5 +1,5 @@
-// The tabletop scene: it loads and renders, no two objects share a texture, and the reference view sees
-// the goal and at least three other objects.
+// The tabletop scenes (both arrangements): they load and render, no two objects share a texture, the objects stand
+// on the table with relief, and the reference view sees the goal and at least three other objects.
 #include <siftvs/Exception.h>
 #include <siftvs/sim/Model.h>
 #include <siftvs/sim/Renderer.h>
@@ -93,9 +93,16 @@ vpColVector topCentre(const mjModel *m, const mjData *d, int g)
   return p;
 }
 
-TEST(TabletopScene, HasEnoughObjectsEachWithItsOwnTexture)
+// geoms that are part of another object (a mug's handle)
+bool isPart(const mjModel *m, int g) { return std::string(mj_id2name(m, mjOBJ_GEOM, g)).find("_handle") != std::string::npos; }
+
+class TabletopScene : public ::testing::TestWithParam<siftvs::sim::SceneKind>
 {
-  const Model model(siftvs::sim::scenePath(siftvs::sim::SceneKind::Tabletop));
+};
+
+TEST_P(TabletopScene, HasEnoughObjectsEachWithItsOwnTexture)
+{
+  const Model model(siftvs::sim::scenePath(GetParam()));
   const mjModel *m = model.model();
   const std::vector<int> geoms = objectGeoms(m);
   std::set<std::string> bodies;
@@ -118,14 +125,14 @@ TEST(TabletopScene, HasEnoughObjectsEachWithItsOwnTexture)
   }
 }
 
-TEST(TabletopScene, ObjectsStandOnTheTableWithRelief)
+TEST_P(TabletopScene, ObjectsStandOnTheTableWithRelief)
 {
-  Model model(siftvs::sim::scenePath(siftvs::sim::SceneKind::Tabletop));
+  Model model(siftvs::sim::scenePath(GetParam()));
   model.resetToKeyframe(siftvs::sim::names::kReferenceKey);
   const mjModel *m = model.model();
   double lowest = 1.0, highest = 0.0;
   for (const int g : objectGeoms(m)) {
-    if (mj_name2id(m, mjOBJ_GEOM, "mug_handle") == g) {
+    if (isPart(m, g)) {
       continue; // hangs off the mug
     }
     const double half = m->geom_type[g] == mjGEOM_BOX ? m->geom_size[3 * g + 2] : m->geom_size[3 * g + 1];
@@ -138,9 +145,9 @@ TEST(TabletopScene, ObjectsStandOnTheTableWithRelief)
   EXPECT_LE(highest, kMaxReliefM);
 }
 
-TEST(TabletopScene, ReferenceViewSeesTheGoalAndOtherObjects)
+TEST_P(TabletopScene, ReferenceViewSeesTheGoalAndOtherObjects)
 {
-  Model model(siftvs::sim::scenePath(siftvs::sim::SceneKind::Tabletop));
+  Model model(siftvs::sim::scenePath(GetParam()));
   model.resetToKeyframe(siftvs::sim::names::kReferenceKey);
   const mjModel *m = model.model();
   const int cam = siftvs::sim::servoCameraId(model);
@@ -163,7 +170,9 @@ TEST(TabletopScene, ReferenceViewSeesTheGoalAndOtherObjects)
       seen.insert(mj_id2name(m, mjOBJ_GEOM, g));
     }
   }
-  seen.erase("goal_box"); // its top is the target card's
+  for (auto it = seen.begin(); it != seen.end();) {
+    it = it->find("goal_box") != std::string::npos ? seen.erase(it) : std::next(it); // its top is the target card's
+  }
   EXPECT_GE(static_cast<int>(seen.size()), kMinVisibleOthers) << seen.size() << " other objects seen";
 
   // the target: its centre at the principal point, 0.50 m away, its face a third of the image wide
@@ -185,7 +194,10 @@ namespace
 using siftvs::sim::SceneSetup;
 using siftvs::sim::SceneSpec;
 
-TEST(TabletopScene, EveryObjectsTextureCanBeReplaced)
+INSTANTIATE_TEST_SUITE_P(BothArrangements, TabletopScene,
+                         ::testing::Values(siftvs::sim::SceneKind::Tabletop, siftvs::sim::SceneKind::TabletopB));
+
+TEST(TabletopSceneSetup, EveryObjectsTextureCanBeReplaced)
 {
   SceneSetup tabletop(SceneSpec{"tabletop", "", "", siftvs::sim::RenderOptions{160, 120, false, 2000}});
   const std::vector<int> ids = tabletop.objectTextureIds();
