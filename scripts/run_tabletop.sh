@@ -4,13 +4,14 @@
 # against the poster's 0.60 m, so the box of camera centres is 1.0 x 1.0 x 0.25 m; the axis aims at 4 circles of
 # 0.025 m steps about the goal's centre, up to 0.10 m off: 40 % of the goal's width, as the poster protocol's
 # 0.32 m is of the poster's), roll +-120 deg, 200 iterations, the same starts for every method.
-# Usage: scripts/run_tabletop.sh [OUT_DIR] [STARTS]   (default: results/tabletop 150)
+# Usage: scripts/run_tabletop.sh [OUT_DIR] [STARTS] [SCENE]   (default: results/tabletop 150 tabletop)
 # SIFTVS_BENCHMARK_JOBS (default 2) workers; SIFTVS_TABLETOP_METHODS (default decoupled:full,points,moments).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 out=${1:-results/tabletop}
 starts=${2:-150}
+scene=${3:-tabletop}
 jobs=${SIFTVS_BENCHMARK_JOBS:-2}
 methods=${SIFTVS_TABLETOP_METHODS:-decoupled:full,points,moments}
 
@@ -18,7 +19,7 @@ scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target siftvs_benchmark # only what it runs
 bench=build/release/apps/siftvs_benchmark/siftvs_benchmark
-common=(--scene tabletop --dof 6 --sampler look-at --box-m 1.0 1.0 0.25 --circle-step-m 0.025 --roll-deg 120
+common=(--scene "$scene" --dof 6 --sampler look-at --box-m 1.0 1.0 0.25 --circle-step-m 0.025 --roll-deg 120
   --width 640 --height 480 --max-iterations 200 --seed 1 --starts "$starts" --jobs "$jobs" --methods "$methods")
 
 echo "== clean ($starts starts)"
