@@ -35,7 +35,7 @@ namespace
 {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kStrictMm = 0.5;  // the paper's precision
+constexpr double kStrictMm = 0.5; // the paper's precision
 constexpr double kStrictDeg = 0.5;
 constexpr double kRequiredShare = 0.9;
 
@@ -164,14 +164,14 @@ int main(int argc, char **argv)
     siftvs::experiments::SimulatedServo servo(spec);
 
     // 1. the teach: rings about the package, and the two labelled goals
-    const auto memory = siftvs::experiments::teachRingViews(
-        servo, spec, siftvs::experiments::parseRingViews("rings:25,45:8"), siftvs::experiments::KeyViewDepth::Teach,
-        kGoals);
+    const auto memory =
+        siftvs::experiments::teachRingViews(servo, spec, siftvs::experiments::parseRingViews("rings:25,45:8"),
+                                            siftvs::experiments::KeyViewDepth::Teach, kGoals);
     const auto toFirst = memory->withGoal(memory->viewLabelled(args.first));
     const auto toThen = memory->withGoal(memory->viewLabelled(args.then));
     std::cout << "pick_then_place: " << memory->size() << " key views, " << memory->graph().links().size()
-              << " links; goals " << args.first << " (view " << toFirst->goal() << ") then " << args.then
-              << " (view " << toThen->goal() << ")\n";
+              << " links; goals " << args.first << " (view " << toFirst->goal() << ") then " << args.then << " (view "
+              << toThen->goal() << ")\n";
 
     // 2. a route follower per goal, over the same key views
     siftvs::control::ControllerConfig config =
@@ -179,8 +179,8 @@ int main(int argc, char **argv)
     config.dof = 6;
     const auto viewsFirst = siftvs::experiments::renderedMemoryObserver(servo, toFirst, spec.match);
     const auto viewsThen = siftvs::experiments::renderedMemoryObserver(servo, toThen, spec.match);
-    siftvs::control::RouteFollower routeFirst(*viewsFirst,
-                                              siftvs::perception::routeControllers(toFirst, config, spec.match.geometry));
+    siftvs::control::RouteFollower routeFirst(
+        *viewsFirst, siftvs::perception::routeControllers(toFirst, config, spec.match.geometry));
     siftvs::control::RouteFollower routeThen(*viewsThen,
                                              siftvs::perception::routeControllers(toThen, config, spec.match.geometry));
     const vpHomogeneousMatrix wMfirst = *toFirst->view(toFirst->goal()).wMc;
@@ -204,8 +204,8 @@ int main(int argc, char **argv)
                 << siftvs::control::toString(then.outcome.reason) << ", " << then.outcome.iterations << " it)"
                 << (ok ? "" : "  MISSED") << '\n';
     }
-    std::cout << "pick_then_place: both goals within " << kStrictMm << " mm and " << kStrictDeg << " deg from "
-              << both << " of " << args.starts << " starts\n";
+    std::cout << "pick_then_place: both goals within " << kStrictMm << " mm and " << kStrictDeg << " deg from " << both
+              << " of " << args.starts << " starts\n";
     return both >= kRequiredShare * args.starts ? 0 : 1;
   }
   catch (const siftvs::Exception &e) {

@@ -436,10 +436,9 @@ std::size_t VisualMemory::viewLabelled(const std::string &label) const
   for (const std::string &l : known) {
     list += (list.empty() ? "" : ", ") + l;
   }
-  fail(Exception::Code::InvalidArgument, "no key view is labelled '" + label + "' (" +
-                                             (known.empty() ? std::string("the memory has no labels")
-                                                            : "the labels are: " + list) +
-                                             ")");
+  fail(Exception::Code::InvalidArgument,
+       "no key view is labelled '" + label + "' (" +
+           (known.empty() ? std::string("the memory has no labels") : "the labels are: " + list) + ")");
 }
 
 

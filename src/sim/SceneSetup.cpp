@@ -197,8 +197,9 @@ namespace
 void requireTexture(const mjModel &m, int textureId)
 {
   if (textureId < 0 || textureId >= m.ntex) {
-    throw Exception(Exception::Code::InvalidArgument, "texture id " + std::to_string(textureId) + " is not one of the " +
-                                                          std::to_string(m.ntex) + " textures of the model");
+    throw Exception(Exception::Code::InvalidArgument, "texture id " + std::to_string(textureId) +
+                                                          " is not one of the " + std::to_string(m.ntex) +
+                                                          " textures of the model");
   }
 }
 } // namespace

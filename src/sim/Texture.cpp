@@ -21,8 +21,8 @@ namespace
 void checkTexture(const mjModel &m, int texId)
 {
   if (texId < 0 || texId >= m.ntex || (m.tex_type[texId] != mjTEXTURE_2D && m.tex_type[texId] != mjTEXTURE_CUBE)) {
-    throw Exception(Exception::Code::InvalidArgument,
-                    "siftvs::sim::replaceTexture: texture id " + std::to_string(texId) + " is not a 2d or cube texture");
+    throw Exception(Exception::Code::InvalidArgument, "siftvs::sim::replaceTexture: texture id " +
+                                                          std::to_string(texId) + " is not a 2d or cube texture");
   }
 }
 

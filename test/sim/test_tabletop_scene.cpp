@@ -22,8 +22,8 @@
 namespace
 {
 
-constexpr int kMinObjects = 8;                // the 8-12 objects besides the table
-constexpr int kMinVisibleOthers = 3;          // objects other than the goal seen from the reference view
+constexpr int kMinObjects = 8;                    // the 8-12 objects besides the table
+constexpr int kMinVisibleOthers = 3;              // objects other than the goal seen from the reference view
 constexpr double kVisibleDepthToleranceM = 0.005; // rendered depth at an object's top centre vs its geometry
 constexpr double kMaxTextureCorrelation = 0.5;    // |ZNCC| between two textures' grey levels, resampled alike
 constexpr double kMinReliefM = 0.02;              // the lowest object top above the table
@@ -94,11 +94,13 @@ vpColVector topCentre(const mjModel *m, const mjData *d, int g)
 }
 
 // geoms that are part of another object (a mug's handle)
-bool isPart(const mjModel *m, int g) { return std::string(mj_id2name(m, mjOBJ_GEOM, g)).find("_handle") != std::string::npos; }
+bool isPart(const mjModel *m, int g)
+{
+  return std::string(mj_id2name(m, mjOBJ_GEOM, g)).find("_handle") != std::string::npos;
+}
 
 class TabletopScene : public ::testing::TestWithParam<siftvs::sim::SceneKind>
-{
-};
+{};
 
 TEST_P(TabletopScene, HasEnoughObjectsEachWithItsOwnTexture)
 {
@@ -109,7 +111,8 @@ TEST_P(TabletopScene, HasEnoughObjectsEachWithItsOwnTexture)
   std::set<int> textures;
   for (const int g : geoms) {
     const int body = m->geom_bodyid[g];
-    bodies.insert(body == 0 ? mj_id2name(m, mjOBJ_GEOM, g) : mj_id2name(m, mjOBJ_BODY, body)); // a mug and its handle are one
+    bodies.insert(body == 0 ? mj_id2name(m, mjOBJ_GEOM, g)
+                            : mj_id2name(m, mjOBJ_BODY, body)); // a mug and its handle are one
     textures.insert(m->mat_texid[m->geom_matid[g]]);
   }
   EXPECT_GE(static_cast<int>(bodies.size()), kMinObjects);
