@@ -6,7 +6,7 @@ rendered with its depth (siftvs_render --depth .npy) and a 25 x 19 grid of point
 target) is projected into it: a point counts as seen when it falls inside the image and the rendered depth there is
 its own (within 5 mm), so another object in front of it hides it. Printed as a Markdown table: the start, the stop,
 the iterations, the initial distance and rotation, the share of the goal inside the image and the share seen
-(unhidden), and the cause read from those: "goal out of view" (less than a third inside the image), "goal hidden"
+(unhidden), and the cause read from those: "settled short" (the loop settled, but beyond the strict rule), "goal out of view" (less than a third inside the image), "goal hidden"
 (less than half of what is in the image is seen), "first image not matched" (the goal seen, yet the run stopped
 at its first image), or "lost in the loop" otherwise.
 
@@ -90,7 +90,8 @@ def main(argv):
         for r in rows:
             pose = [float(r[k]) for k in ("dx_mm", "dy_mm", "dz_mm", "rx_deg", "ry_deg", "rz_deg")]
             inside, seen = visibility(args.render, args.scene, pose, work)
-            cause = ("goal out of view" if inside < 1 / 3 else "goal hidden" if seen < 0.5 * inside
+            cause = ("settled short (%.2f mm)" % float(r["final_t_mm"]) if r["stop_reason"] == "settled"
+                     else "goal out of view" if inside < 1 / 3 else "goal hidden" if seen < 0.5 * inside
                      else "first image not matched" if r["iterations"] == "0" else "lost in the loop")
             print("| %s | %s | %s | %.0f, %.0f | %.0f %% | %.0f %% | %s |" % (
                 r["start_index"], r["stop_reason"], r["iterations"], float(r["initial_t_mm"]),
