@@ -29,7 +29,7 @@ cmake --build --preset "$preset"
 cmake --install "build/$preset" --prefix "build/$preset-install"
 
 # users' projects: only the installed package, none of the source tree
-for example in servo_with_vpservo compare_with_point_ibvs servo_across_views servo_on_visp_robot; do
+for example in servo_with_vpservo compare_with_point_ibvs servo_across_views servo_on_visp_robot pick_then_place; do
   cmake -S "examples/$example" -B "build/example-external/$preset/$example" -G Ninja \
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root/build/$preset-install"
   cmake --build "build/example-external/$preset/$example"
