@@ -222,7 +222,12 @@ void MemoryObserver::observe(std::size_t view, Correspondences &out)
   }
   SiftMatcher &matcher = m.matcherOf(view);
   try {
-    SiftMatcherInternals::matchExtracted(matcher, m.m_image, m.features(), out);
+    if (m.m_extracted) { // this image's features are there already (localize(), another view): reused
+      SiftMatcherInternals::matchExtracted(matcher, m.m_image, m.features(), out);
+    }
+    else { // followed after a verified frame, as one reference is (FollowOptions), else detected by the matcher
+      matcher.match(m.m_image, out);
+    }
   }
   catch (...) {
     m.recordStats(matcher);

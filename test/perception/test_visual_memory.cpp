@@ -421,6 +421,38 @@ TEST(MemoryObserver, PlacesAnImageAndMatchesItAgainstAnyView)
 }
 
 
+// as one reference is: after the first image (localized, matched against its shared extraction) the camera's
+// next images are followed against the view they are matched with, without SIFT detection
+TEST(MemoryObserver, FollowsAViewAfterTheFirstImage)
+{
+  const Strip s;
+  const auto memory = VisualMemory::build(s.views(), 2, s.cam);
+  std::vector<cv::Matx33d> warps;
+  for (int k = 0; k < 4; ++k) {
+    warps.push_back(test::translation(-2.0 * k, 1.0 * k) * test::rotationZoom(kSize, 0.5 * k, 1.0 + 0.005 * k));
+  }
+  const test::WarpedSequence seen = test::makeSequence(kSize, warps, 11); // view 1's part of the plane
+  int frame = 0;
+  MemoryObserver views(memory, [&](vpImage<unsigned char> &I) { I = toVisp(seen.frames[std::size_t(frame++)]); });
+  Correspondences c;
+  views.capture();
+  ASSERT_FALSE(views.localize().empty());
+  views.observe(1, c);
+  EXPECT_STRNE(views.lastStats().path, "followed"); // the first image: detected once, matched against its features
+  for (int k = 1; k < 4; ++k) {
+    views.capture();
+    views.observe(1, c);
+    EXPECT_STREQ(views.lastStats().path, "followed") << "frame " << k;
+    EXPECT_GE(c.size(), 60u);
+  }
+  views.reset(); // a new run: nothing to follow from
+  frame = 0;
+  views.capture();
+  views.observe(1, c);
+  EXPECT_STRNE(views.lastStats().path, "followed");
+}
+
+
 TEST(MemoryObserver, RefusesAnImageOfAnotherSize)
 {
   const Strip s;

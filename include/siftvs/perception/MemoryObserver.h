@@ -43,7 +43,10 @@ struct LocalizeOptions
 /*!
   \brief control::ViewObserver over a VisualMemory: grabs an image per capture() (from a callback), finds
   the key views it shows (localize()), and matches it against any key view with a SiftMatcher per view
-  (sharing the memory's references; each keeps its own tracking).
+  (sharing the memory's references; each keeps its own tracking). The first image's SIFT features are extracted
+  once and shared by localize() and the views matched on it; after that each view's matcher follows its view by
+  alignment as a single reference is followed (FollowOptions), detecting only when that fails, so a route that
+  goes straight to the goal is the goal view's own single-reference run.
 
   \code
   auto memory = siftvs::perception::VisualMemory::load("memory");
