@@ -43,6 +43,17 @@ int targetTextureId(const Model &model)
   return texture;
 }
 
+
+// an id MuJoCo knows, or InvalidArgument
+void requireTexture(const mjModel &m, int textureId)
+{
+  if (textureId < 0 || textureId >= m.ntex) {
+    throw Exception(Exception::Code::InvalidArgument, "texture id " + std::to_string(textureId) +
+                                                          " is not one of the " + std::to_string(m.ntex) +
+                                                          " textures of the model");
+  }
+}
+
 } // namespace
 
 
@@ -191,20 +202,7 @@ std::vector<int> SceneSetup::objectTextureIds() const
 }
 
 
-// an id MuJoCo knows, or InvalidArgument
-namespace
-{
-void requireTexture(const mjModel &m, int textureId)
-{
-  if (textureId < 0 || textureId >= m.ntex) {
-    throw Exception(Exception::Code::InvalidArgument, "texture id " + std::to_string(textureId) +
-                                                          " is not one of the " + std::to_string(m.ntex) +
-                                                          " textures of the model");
-  }
-}
-} // namespace
-
-
+// a copy of the model's texels
 cv::Mat SceneSetup::texture(int textureId) const
 {
   requireTexture(*m_model->model(), textureId);
