@@ -3,7 +3,7 @@
 // The tabletop scene (siftvs' MuJoCo simulator, models/scene_tabletop.xml): ten distinct objects with relief on a
 // plain table and a free-flying 640x480 camera.
 //  1. The teach: key views on two rings 25 and 45 deg about the package at the table's centre, and two goal
-//     views with labels: "package" (the reference view, 0.50 m above the package) and "book" (0.45 m above
+//     views with labels: "package" (the reference view, 0.50 m above the package) and "book" (0.35 m above
 //     the book beside it). One memory holds them all: their SIFT references and the graph of which views match.
 //  2. Each start: the camera somewhere in a 0.5 x 0.5 x 0.2 m box about the reference view, looking at the
 //     package, rolled up to 60 deg. The servo localizes the first image among all key views, plans a route to
@@ -47,8 +47,8 @@ struct Arguments
   unsigned int seed = 1;
 };
 
-// the goals a user teaches: the reference view, and 0.45 m above the book (mm, deg, the reference camera's frame)
-const std::vector<siftvs::experiments::GoalView> kGoals = {{"package", {}}, {"book", {60, -200, 80, 0, 0, 0}}};
+// the goals a user teaches: the reference view, and 0.35 m above the book (mm, deg, the reference camera's frame)
+const std::vector<siftvs::experiments::GoalView> kGoals = {{"package", {}}, {"book", {60, -200, 180, 0, 0, 0}}};
 
 [[noreturn]] void usageError(const std::string &what)
 {
