@@ -23,7 +23,9 @@ if(SIFTVS_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:pick_then_place> "-DARGS=--then;mug"
               "-DEXPECT=no goal view is labelled 'mug' \\(the labels are: package, book\\); run with --help"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_refused.cmake)
-    set_tests_properties(example.pick_then_place PROPERTIES LABELS closed_loop TIMEOUT 300)
+    # under the Debug preset's AddressSanitizer, Mesa's own per-context leaks are ignored, as for the sim tests
+    set_tests_properties(example.pick_then_place PROPERTIES LABELS closed_loop TIMEOUT 300
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sim/lsan.supp")
   endif()
   if(TARGET servo_on_visp_robot)
     add_test(NAME example.servo_on_visp_robot COMMAND servo_on_visp_robot)
