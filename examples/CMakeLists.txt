@@ -24,6 +24,17 @@ if(SIFTVS_BUILD_TESTS)
               "-DEXPECT=no goal view is labelled 'mug' \\(the labels are: package, book\\); run with --help"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_refused.cmake)
     # under the Debug preset's AddressSanitizer, Mesa's own per-context leaks are ignored, as for the sim tests
+    # bad numbers and unknown options likewise, each in one line
+    foreach(_bad "--starts;5abc|--starts must be a whole number from 1 to 100000, got '5abc'"
+                 "--seed;-1|--seed must be a whole number from 0 to 4294967295, got '-1'"
+                 "--foo;1|unknown option --foo")
+      string(REPLACE "|" ";" _parts "${_bad}")
+      list(POP_BACK _parts _expect)
+      string(REGEX REPLACE "[^a-z0-9]+" "_" _name "${_parts}")
+      add_test(NAME example.pick_then_place_refuses${_name}
+        COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:pick_then_place> "-DARGS=${_parts}"
+                "-DEXPECT=${_expect}; run with --help" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_refused.cmake)
+    endforeach()
     set_tests_properties(example.pick_then_place PROPERTIES LABELS closed_loop TIMEOUT 300
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sim/lsan.supp")
   endif()

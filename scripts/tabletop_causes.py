@@ -54,9 +54,11 @@ def visibility(render, scene, pose, workdir):
     """(share of the goal inside the image, share seen) from the start pose (mm, deg)."""
     png = os.path.join(workdir, "start.png")
     npy = os.path.join(workdir, "start_depth.npy")
-    subprocess.run([render, "--scene", scene, "--width", "640", "--height", "480", "--pose",
-                    " ".join("%.6f" % v for v in pose), "--out", png, "--depth", npy], check=True,
-                   stdout=subprocess.DEVNULL)
+    done = subprocess.run([render, "--scene", scene, "--width", "640", "--height", "480", "--pose",
+                           " ".join("%.6f" % v for v in pose), "--out", png, "--depth", npy],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        raise RuntimeError("%s failed for the pose %s: %s" % (render, pose, done.stderr.strip()))
     depth = np.load(npy)
     R = rotation(*pose[3:])
     t = np.array(pose[:3]) * 1e-3
@@ -82,14 +84,23 @@ def main(argv):
     parser.add_argument("--scene", default="tabletop", choices=sorted(GOALS))
     parser.add_argument("--method", default="decoupled:full")
     args = parser.parse_args(argv)
-    with open(args.runs, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["method"] == args.method and r["strict_success"] != "1"]
+    if not os.access(args.render, os.X_OK):
+        parser.error("--render %s: not an executable (build siftvs_render first)" % args.render)
+    try:
+        with open(args.runs, newline="") as f:
+            rows = [r for r in csv.DictReader(f) if r["method"] == args.method and r["strict_success"] != "1"]
+    except (OSError, KeyError) as err:
+        parser.error("--runs %s: not a siftvs_benchmark runs.csv (%s)" % (args.runs, err))
     print("| start | stop | iterations | initial mm, deg | goal in the image | goal seen | cause |")
     print("|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as work:
         for r in rows:
             pose = [float(r[k]) for k in ("dx_mm", "dy_mm", "dz_mm", "rx_deg", "ry_deg", "rz_deg")]
-            inside, seen = visibility(args.render, args.scene, pose, work)
+            try:
+                inside, seen = visibility(args.render, args.scene, pose, work)
+            except RuntimeError as err:
+                print("tabletop_causes.py: start %s: %s" % (r["start_index"], err), file=sys.stderr)
+                return 1
             cause = ("settled short (%.2f mm)" % float(r["final_t_mm"]) if r["stop_reason"] == "settled"
                      else "goal out of view" if inside < 1 / 3 else "goal hidden" if seen < 0.5 * inside
                      else "first image not matched" if r["iterations"] == "0" else "lost in the loop")

@@ -66,6 +66,35 @@ bool isGoal(const std::string &label)
   return false;
 }
 
+// "package, book"
+std::string goalLabels()
+{
+  std::string list;
+  for (const auto &g : kGoals) {
+    list += (list.empty() ? "" : ", ") + g.label;
+  }
+  return list;
+}
+
+// a whole number in [lo, hi] written in full ("5abc", "-1", "" refused), or a usage error naming the option
+unsigned long wholeNumber(const std::string &option, const std::string &value, unsigned long lo, unsigned long hi)
+{
+  const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+  unsigned long n = 0;
+  try {
+    n = digits ? std::stoul(value) : 0;
+  }
+  catch (const std::out_of_range &) {
+    usageError(option + " must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" +
+               value + "'");
+  }
+  if (!digits || n < lo || n > hi) {
+    usageError(option + " must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" +
+               value + "'");
+  }
+  return n;
+}
+
 // --starts N, --first LABEL, --then LABEL, --seed S; a label checked against the teach's before anything moves
 Arguments parse(int argc, char **argv)
 {
@@ -74,40 +103,33 @@ Arguments parse(int argc, char **argv)
     const std::string arg = argv[k];
     if (arg == "--help" || arg == "-h") {
       std::cout << "Usage: pick_then_place [--starts N] [--first LABEL] [--then LABEL] [--seed S]\n"
-                   "  labels: package, book (the goal views taught)\n";
+                   "  labels: "
+                << goalLabels() << " (the goal views taught)\n";
       std::exit(0);
+    }
+    if (arg != "--starts" && arg != "--seed" && arg != "--first" && arg != "--then") {
+      usageError("unknown option " + arg);
     }
     if (k + 1 >= argc) {
       usageError(arg + " needs a value");
     }
     const std::string value = argv[++k];
-    try {
-      if (arg == "--starts") {
-        a.starts = std::stoi(value);
-      }
-      else if (arg == "--seed") {
-        a.seed = static_cast<unsigned int>(std::stoul(value));
-      }
-      else if (arg == "--first") {
-        a.first = value;
-      }
-      else if (arg == "--then") {
-        a.then = value;
-      }
-      else {
-        usageError("unknown option " + arg);
-      }
+    if (arg == "--starts") {
+      a.starts = static_cast<int>(wholeNumber(arg, value, 1, 100000));
     }
-    catch (const std::logic_error &) {
-      usageError(arg + " takes a whole number, got '" + value + "'");
+    else if (arg == "--seed") {
+      a.seed = static_cast<unsigned int>(wholeNumber(arg, value, 0, 4294967295UL));
     }
-  }
-  if (a.starts < 1) {
-    usageError("--starts must be >= 1");
+    else if (arg == "--first") {
+      a.first = value;
+    }
+    else {
+      a.then = value;
+    }
   }
   for (const std::string *label : {&a.first, &a.then}) {
     if (!isGoal(*label)) {
-      usageError("no goal view is labelled '" + *label + "' (the labels are: package, book)");
+      usageError("no goal view is labelled '" + *label + "' (the labels are: " + goalLabels() + ")");
     }
   }
   if (a.first == a.then) {

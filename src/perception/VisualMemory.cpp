@@ -455,7 +455,7 @@ std::vector<std::string> VisualMemory::labels() const
 }
 
 
-// a copy with another goal (references and graph shared or copied: neither depends on the goal)
+// a copy with another goal: the references shared (they do not depend on the goal), the views and graph copied
 std::shared_ptr<const VisualMemory> VisualMemory::withGoal(std::size_t goal) const
 {
   if (goal >= m_views.size()) {

@@ -104,7 +104,8 @@ public:
   //! The labels of the views that have one, in view order.
   std::vector<std::string> labels() const;
   /*!
-    \brief The same memory (images, references and graph shared) with view \p goal as the goal: several goals
+    \brief The same memory with view \p goal as the goal (the SIFT references shared, not extracted again; the
+    views and the graph copied, images included): several goals
     taught in one memory, one route planned to each (a pick then a place), without a new teach.
     \throw siftvs::Exception (InvalidArgument) for a view out of range.
   */
@@ -127,7 +128,8 @@ public:
   std::vector<double> scaleDepths(const MatchOptions &match = MatchOptions()) const;
 
   /*!
-    \brief The same memory (images, references and graph shared) with other Z*, one per view (m).
+    \brief The same memory with other Z*, one per view (m): the SIFT references shared, the views and the graph
+    copied, images included.
     \throw siftvs::Exception (InvalidArgument) for another count or a Z* that is not positive and finite.
   */
   std::shared_ptr<const VisualMemory> withDesiredDepths(const std::vector<double> &depths) const;
