@@ -107,6 +107,18 @@ double finiteNumber(const nlohmann::json &v, const char *field, const std::strin
 }
 
 
+// a finite number above zero (a focal length in pixels), or IoError naming the field; ViSP's camera
+// parameters would otherwise throw a vpException of their own on a zero one
+double positiveNumber(const nlohmann::json &v, const char *field, const std::string &where)
+{
+  const double x = finiteNumber(v, field, where);
+  if (!(x > 0.0)) {
+    fail(Exception::Code::IoError, where + ": " + field + " must be above zero");
+  }
+  return x;
+}
+
+
 // a 4x4 pose as 16 numbers, row-major
 nlohmann::json poseJson(const vpHomogeneousMatrix &M)
 {
@@ -255,7 +267,7 @@ std::shared_ptr<const VisualMemory> VisualMemory::load(const std::string &direct
     }
     const nlohmann::json &c = j.at("camera");
     memory->m_cam.initPersProjWithoutDistortion(
-        finiteNumber(c.at("px"), "px", where), finiteNumber(c.at("py"), "py", where),
+        positiveNumber(c.at("px"), "px", where), positiveNumber(c.at("py"), "py", where),
         finiteNumber(c.at("u0"), "u0", where), finiteNumber(c.at("v0"), "v0", where));
     width = static_cast<unsigned int>(wholeNumber(j.at("image_size").at(0), "image_size", where, 16384));
     height = static_cast<unsigned int>(wholeNumber(j.at("image_size").at(1), "image_size", where, 16384));

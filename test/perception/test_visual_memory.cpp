@@ -241,6 +241,16 @@ TEST(VisualMemory, LoadNamesWhatIsWrong)
     EXPECT_NE(message.find("goal"), std::string::npos) << message;
   }
 
+  // a focal length of zero or below: named, not ViSP's own exception
+  for (const auto &[from, to] :
+       {std::pair<const char *, const char *>{"\"px\": ", "\"px\": -"}, {"\"py\": ", "\"py\": 0, \"py_was\": "}}) {
+    memory->save(dir.string());
+    editJson(dir, from, to);
+    std::tie(code, message) = loadError(dir);
+    EXPECT_EQ(code, Exception::Code::IoError) << to;
+    EXPECT_NE(message.find(std::string(from).substr(1, 2)), std::string::npos) << message;
+  }
+
   memory->save(dir.string());
   editJson(dir, "\"a\": 0", "\"a\": 12");
   std::tie(code, message) = loadError(dir);
