@@ -25,5 +25,7 @@ for ((k = 1; k <= frames; ++k)); do
 done
 build/release/apps/siftvs_live/siftvs_live --video "$work/frame%04d.png" --reference "$work/reference.png" \
   --fx 502.3 --fy 502.3 --u0 319.5 --v0 239.5 --desired-depth 0.6 --robot none --headless \
-  --log "$out/log.csv" | tee "$out/stdout.txt"
+  --log "$out/log.csv" | tee "$out/stdout.txt" || status=$?
+# a dry run on a video ends at its last frame: exit status 3 ("the input ended"), not a failure
+[[ ${status:-0} == 3 ]] || { echo "run_live_rate: siftvs_live exited with ${status:-0}, not 3" >&2; exit 1; }
 git rev-parse --short HEAD > "$out/commit.txt" 2>/dev/null || true

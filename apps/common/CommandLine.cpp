@@ -13,8 +13,8 @@ void addSceneOptions(CLI::App &app, experiments::SimulatedServoSpec &spec, Defer
   app.add_option("--scene", spec.scene.scene, "katana | free | objects | poster | tabletop | tabletop_b | FILE.xml")
       ->required();
   app.add_option("--texture", spec.scene.texture, "replacement target texture (PNG or JPEG)")->check(CLI::ExistingFile);
-  app.add_option("--width", spec.scene.render.width, "image width, px")->check(CLI::Range(64, 4096));
-  app.add_option("--height", spec.scene.render.height, "image height, px")->check(CLI::Range(48, 4096));
+  app.add_option("--width", spec.scene.render.width, "image width, px")->check(between(64, 4096));
+  app.add_option("--height", spec.scene.render.height, "image height, px")->check(between(48, 4096));
   app.add_option("--camera", spec.scene.camera, "servo camera (default: eye_in_hand, else free_camera)");
   app.add_option("--reference", deferred.reference,
                  "move the reference pose from the scene's: \"dx dy dz rx ry rz\" (mm, deg), e.g. to put the "
@@ -35,9 +35,9 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config)
                  "SIFT-moment schemes' depth feature: spread (the default: log rms distance of the keypoints to their "
                  "centroid), scale (the paper's mean SIFT scale) or log-scale (mean log scale)")
       ->transform(choices<ScaleMode>());
-  app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(CLI::IsMember({4, 6}));
+  app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(oneOf({4, 6}));
   app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period; photometric runs ViSP's 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(above(0.0));
   app.add_option("--feature-gains", config.featureGains,
                  "relative gain of each feature row, e.g. \"1 1 0.33 1\" for a slower depth (the paper's K)")
       ->delimiter(' ');
@@ -47,66 +47,45 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config)
 // how long and how fast the loop runs, and when it counts as settled
 void addLoopOptions(CLI::App &app, control::LoopOptions &options, DeferredOptions &deferred)
 {
-  app.add_option("--max-iterations", options.maxIterations, "iteration limit")->check(CLI::Range(1, 100000));
-  app.add_option("--period", options.period, "control period, s")->check(CLI::Range(0.002, 1.0));
+  app.add_option("--max-iterations", options.maxIterations, "iteration limit")->check(between(1, 100000));
+  app.add_option("--period", options.period, "control period, s")->check(between(0.002, 1.0));
   app.add_option("--settle-mm", deferred.settleMm,
                  "settled when |v|/gain, the estimated remaining motion, stays below this (mm) ...")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0.0));
   app.add_option("--settle-deg", deferred.settleDeg, "... and this (deg), averaged over 5 iterations")
-      ->check(CLI::NonNegativeNumber);
+      ->check(atLeast(0.0));
 }
 
 
-// the SIFT accuracy/compute trade-off and the matching floor
+// the perception options, shared with siftvs_live
 void addPerceptionOptions(CLI::App &app, experiments::SimulatedServoSpec &spec)
 {
-  app.add_option("--octave-layers", spec.sift.octaveLayers, "SIFT layers per octave")->check(CLI::Range(1, 10));
-  app.add_option("--max-features", spec.sift.maxFeatures, "keep the N strongest keypoints (0: all)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--downscale", spec.sift.downscale, "detect on an image scaled by this factor, (0, 1]")
-      ->check(CLI::Range(0.05, 1.0));
-  app.add_option("--min-matches", spec.match.minMatches, "fewest verified matches to go on")
-      ->check(CLI::Range(5, 100000));
-  app.add_option("--geometry", spec.match.geometry, "outlier model: homography (planar target) | fundamental | none")
-      ->transform(choices<perception::Geometry>());
-  app.add_option("--full-matcher", spec.match.fullMatcher, "search when a frame is not tracked: kd-tree | exhaustive")
-      ->transform(choices<perception::FullMatcher>());
-  app.add_option("--estimator", spec.match.estimator,
-                 "robust estimator: usac-fast | usac-default | usac-accurate | ransac")
-      ->transform(choices<perception::Estimator>());
-  app.add_flag("!--no-tracking", spec.match.tracking.enabled, "match every frame in full (no guided matching)");
-  app.add_flag("!--no-follow", spec.match.follow.enabled,
-               "detect SIFT on every frame (by default a frame after a verified one is followed: the reference "
-               "patches aligned at their predicted positions, without detection)");
-  app.add_flag("!--no-refine", spec.match.refine.enabled,
-               "keep SIFT's own positions (by default every verified correspondence is refined by aligning the "
-               "reference keypoint's patch into the current image: affine, gain and bias)");
+  addPerceptionOptions(app, spec.sift, spec.match);
 }
 
 
 // the perturbations, each off by default
 void addPerturbationOptions(CLI::App &app, experiments::Perturbations &p, DeferredOptions &deferred)
 {
-  app.add_option("--image-noise", p.imageNoise, "Gaussian image noise, std in grey levels")
-      ->check(CLI::Range(0.0, 128.0));
-  app.add_option("--blur", p.blur, "Gaussian blur of every image, std in px")->check(CLI::Range(0.0, 20.0));
+  app.add_option("--image-noise", p.imageNoise, "Gaussian image noise, std in grey levels")->check(between(0.0, 128.0));
+  app.add_option("--blur", p.blur, "Gaussian blur of every image, std in px")->check(between(0.0, 20.0));
   app.add_option("--distortion", p.distortion, "radial lens distortion k1 of the rendering (normalized units)")
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(between(-1.0, 1.0));
   app.add_option("--occluder", p.occluder, "a dark bar sweeping across the current images, fraction of the width")
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(between(0.0, 0.99));
   app.add_option("--light-intensity", p.lightIntensity, "light of the current frames, times the reference's")
-      ->check(CLI::Range(0.05, 10.0));
+      ->check(between(0.05, 10.0));
   app.add_option("--light-azimuth", p.lightAzimuthDeg, "light direction of the current frames turned by DEG")
-      ->check(CLI::Range(-360.0, 360.0));
+      ->check(between(-360.0, 360.0));
   app.add_option("--intrinsics-error", deferred.intrinsicsErrorPct,
                  "focal lengths and principal point given to the controller off by PCT %")
-      ->check(CLI::Range(-50.0, 200.0));
+      ->check(between(-50.0, 200.0));
   app.add_option("--depth-error", deferred.depthErrorPct, "Z* given to the controller off by PCT %")
-      ->check(CLI::Range(-80.0, 400.0));
+      ->check(between(-80.0, 400.0));
   app.add_option("--hand-eye", deferred.handEye,
                  "the Katana's belief of its camera mount off by \"dx dy dz rx ry rz\" (mm, deg, camera frame)");
   app.add_option("--wrong-matches", p.wrongMatches, "fraction of verified correspondences made wrong")
-      ->check(CLI::Range(0.0, 0.95));
+      ->check(between(0.0, 0.95));
   app.add_option("--perturbation", p.texture,
                  "the target's texture for the current frames, drawn anew per start from the clean one: vitvs "
                  "(ViT-VS: random erasing, brightness, contrast, static noise) or one part alone: erase | "

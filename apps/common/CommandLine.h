@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "PerceptionOptions.h"
+
 #include <siftvs/EnumNames.h>
 
 #include <siftvs/control/ControllerFactory.h>
@@ -26,13 +28,6 @@ struct DeferredOptions
   double depthErrorPct = 0.0;            //!< --depth-error
   std::string handEye = "0 0 0 0 0 0";   //!< --hand-eye
 };
-
-//! The choices of an enum option, from its name table (EnumNames): exactly the names the logs write.
-template <typename Enum>
-CLI::CheckedTransformer choices()
-{
-  return CLI::CheckedTransformer(nameMap<Enum>());
-}
 
 //! --image-noise, --blur, --distortion, --occluder, --light-*, --intrinsics-error, --depth-error,
 //! --hand-eye (into \p deferred), --perturbation, --wrong-matches: what a real camera adds, unknown to the controller.

@@ -46,7 +46,7 @@ struct BenchmarkFlags
 // the starts: random within ranges or by the look-at protocol, or from a file
 void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
 {
-  app.add_option("--starts", c.starts, "number of random starts")->check(CLI::PositiveNumber);
+  app.add_option("--starts", c.starts, "number of random starts")->check(siftvs::apps::atLeast(1));
   app.add_option("--sampler", c.sampler,
                  "uniform (each displacement component within its range) | look-at (ViT-VS: a camera centre in a "
                  "box, its axis through a point on circles about the target's centre, then a roll) | hemisphere "
@@ -57,13 +57,13 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
                  "look-at: the box of camera centres, X Y Z (m, desired camera axes; default "
                  "1.2 1.2 0.3)")
       ->expected(3)
-      ->check(CLI::NonNegativeNumber);
+      ->check(siftvs::apps::atLeast(0.0));
   flags.circles =
       app.add_option("--circles", c.lookAt.circles, "look-at, hemisphere: circles the axis aims at (default 4)")
-          ->check(CLI::Range(1, 1000));
+          ->check(siftvs::apps::between(1, 1000));
   flags.circleStep = app.add_option("--circle-step-m", c.lookAt.circleStepM,
                                     "look-at, hemisphere: radius step of the circles, m (default 0.08)")
-                         ->check(CLI::NonNegativeNumber);
+                         ->check(siftvs::apps::atLeast(0.0));
   app.add_option(
       "--off-axis-deg", flags.offAxisDeg,
       "hemisphere: A:B, the camera centre's angle from the target's normal, uniform in [A, B] deg (default 50:80)");
@@ -71,12 +71,12 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
                  "hemisphere: D1:D2, its distance from the target's centre, uniform in [D1, D2] m (default 0.5:0.8)");
   app.add_option("--seed", c.seed, "seed of the starts (and of RANSAC): the same starts on any machine");
   app.add_option("--translation-mm", c.ranges.translationMm, "dx, dy, dz uniform in +-T mm")
-      ->check(CLI::NonNegativeNumber);
+      ->check(siftvs::apps::atLeast(0.0));
   app.add_option("--tilt-deg", c.ranges.tiltDeg, "rotations about x and y uniform in +-A deg (0 with --dof 4)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(siftvs::apps::atLeast(0.0));
   flags.rollDeg = app.add_option("--roll-deg", c.ranges.rollDeg,
                                  "rotation about the optical axis uniform in +-R deg (default 180; look-at 120)")
-                      ->check(CLI::NonNegativeNumber);
+                      ->check(siftvs::apps::atLeast(0.0));
   app.add_option("--starts-file", c.startsFile, "CSV of starts, one \"dx dy dz rx ry rz\" (mm, deg) per line")
       ->check(CLI::ExistingFile);
   app.add_option("--max-redraws", c.maxRedraws, "draws of one start the robot may refuse before giving up");
@@ -90,7 +90,7 @@ void addStartOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flags)
       ->transform(siftvs::apps::choices<siftvs::experiments::KeyViewDepth>());
   app.add_option("--hand-over-blend", c.handOver.blendIterations,
                  "with --key-views: iterations over which a hand-over blends the twists (0: switch at once; default 5)")
-      ->check(CLI::Range(0, 1000));
+      ->check(siftvs::apps::between(0, 1000));
 }
 
 
@@ -115,8 +115,9 @@ void addBenchmarkOptions(CLI::App &app, BenchmarkConfig &c, BenchmarkFlags &flag
   app.add_option("--observer", c.observer, "rendered (SIFT on MuJoCo images) | ideal (exact keypoints)")
       ->transform(siftvs::apps::choices<siftvs::benchmark::ObserverKind>());
   app.add_option("--ideal-keypoints", c.idealKeypoints, "keypoints of the ideal observer's scene")
-      ->check(CLI::Range(8, 100000));
-  app.add_option("--jobs", c.jobs, "worker threads (the result does not depend on it)")->check(CLI::Range(1, 64));
+      ->check(siftvs::apps::between(8, 100000));
+  app.add_option("--jobs", c.jobs, "worker threads (the result does not depend on it)")
+      ->check(siftvs::apps::between(1, 64));
   app.add_option("--shard", flags.shard, "i/N: run the i-th of N disjoint slices of the starts");
   app.add_option("--out", c.out, "output directory (an existing one with the same protocol is resumed)")->required();
   app.add_flag("--keep-logs", c.keepLogs, "keep each run's log.csv under OUT/logs/");
@@ -222,7 +223,6 @@ int runMain(const BenchmarkConfig &config)
 int main(int argc, char **argv)
 {
   CLI::App app{"siftvs_benchmark: every method on the same starts over the workspace, with confidence intervals"};
-  app.failure_message(CLI::FailureMessage::help);
   BenchmarkConfig config;
   config.loop.maxIterations = 200;
   siftvs::apps::DeferredOptions deferred;
@@ -239,18 +239,26 @@ int main(int argc, char **argv)
   app.require_subcommand(0, 1);
   try {
     if (argc > 1 && std::string(argv[1]) == "merge") {
-      merge->parse(argc - 1, argv + 1);
+      try {
+        merge->parse(argc - 1, argv + 1);
+      }
+      catch (const CLI::ParseError &e) {
+        return siftvs::apps::exitOnParseError(*merge, e, "siftvs_benchmark merge");
+      }
       return runMerge(mergeFlags);
     }
     app.parse(argc, argv);
     finishConfig(config, flags, deferred);
   }
   catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return siftvs::apps::exitOnParseError(app, e, "siftvs_benchmark");
   }
   catch (const siftvs::Exception &e) {
-    std::cerr << "siftvs_benchmark: " << e.what() << "\n\n" << app.help() << std::endl;
-    return e.code() == siftvs::Exception::Code::InvalidArgument ? 2 : 1;
+    if (e.code() == siftvs::Exception::Code::InvalidArgument) {
+      return siftvs::apps::refuseUsage("siftvs_benchmark", e.what());
+    }
+    std::cerr << "siftvs_benchmark: " << e.what() << std::endl;
+    return 1;
   }
   try {
     return runMain(config);

@@ -21,6 +21,8 @@
 #include <siftvs/sim/PoseDisplacement.h>
 #include <siftvs/sim/SceneSetup.h>
 
+#include "Usage.h"
+
 namespace
 {
 
@@ -136,18 +138,22 @@ void writeSeries(Bench &bench, const vpHomogeneousMatrix &wMcRef, const Settings
 int main(int argc, char **argv)
 {
   CLI::App app{"siftvs_figure2: centroid u-component against the lateral error (the paper's Figure 2)"};
-  app.failure_message(CLI::FailureMessage::help);
   Settings s;
   app.add_option("--out", s.out, "CSV file to write")->required();
   app.add_option("--texture", s.texture, "replacement target texture")->check(CLI::ExistingFile);
-  app.add_option("--width", s.width, "image width, px")->check(CLI::Range(64, 4096));
-  app.add_option("--height", s.height, "image height, px")->check(CLI::Range(48, 4096));
+  app.add_option("--width", s.width, "image width, px")->check(siftvs::apps::between(64, 4096));
+  app.add_option("--height", s.height, "image height, px")->check(siftvs::apps::between(48, 4096));
   app.add_option("--shift", s.shiftPx,
                  "how far right of the principal point the target centre is in the reference, px");
-  app.add_option("--range", s.rangeMm, "lateral errors from -range to +range, mm")->check(CLI::PositiveNumber);
-  app.add_option("--step", s.stepMm, "lateral step, mm")->check(CLI::PositiveNumber);
+  app.add_option("--range", s.rangeMm, "lateral errors from -range to +range, mm")->check(siftvs::apps::above(0.0));
+  app.add_option("--step", s.stepMm, "lateral step, mm")->check(siftvs::apps::above(0.0));
   app.add_option("--z-offsets", s.zOffsets, "depth offsets of the camera, mm (positive: closer)");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError &e) {
+    return siftvs::apps::exitOnParseError(app, e, "siftvs_figure2");
+  }
   try {
     Bench bench(s);
     const vpHomogeneousMatrix wMcRef = placeReference(bench, s.shiftPx);

@@ -3,6 +3,9 @@
 #include <siftvs/Exception.h>
 #include <siftvs/control/ControllerFactory.h>
 
+#include "PerceptionOptions.h"
+#include "Usage.h"
+
 namespace siftvs::live
 {
 namespace
@@ -26,31 +29,32 @@ void addOptions(CLI::App &app, LiveSettings &s)
   app.add_option("--intrinsics", s.intrinsics, "ViSP camera calibration XML (visp-calibrate-camera)")
       ->check(CLI::ExistingFile);
   app.add_option("--camera-name", s.cameraName, "the camera's name in --intrinsics");
-  app.add_option("--fx", s.fx, "focal length along x, px")->check(CLI::PositiveNumber);
-  app.add_option("--fy", s.fy, "focal length along y, px")->check(CLI::PositiveNumber);
-  app.add_option("--u0", s.u0, "principal point column, px")->check(CLI::NonNegativeNumber);
-  app.add_option("--v0", s.v0, "principal point row, px")->check(CLI::NonNegativeNumber);
+  app.add_option("--fx", s.fx, "focal length along x, px")->check(siftvs::apps::above(0.0));
+  app.add_option("--fy", s.fy, "focal length along y, px")->check(siftvs::apps::above(0.0));
+  app.add_option("--u0", s.u0, "principal point column, px")->check(siftvs::apps::atLeast(0.0));
+  app.add_option("--v0", s.v0, "principal point row, px")->check(siftvs::apps::atLeast(0.0));
   app.add_option("--reference", s.reference, "the reference image, taken at the pose to reach")
       ->check(CLI::ExistingFile);
   app.add_flag("--capture-reference", s.captureReference,
                "take the reference from the input: key r in the window, or after --after frames");
   app.add_option("--after", s.after, "with --capture-reference: take it after this many frames")
-      ->check(CLI::NonNegativeNumber);
+      ->check(siftvs::apps::atLeast(0.0));
   app.add_option("--method", s.method,
                  "decoupled:full | decoupled:one-to-one | coupled:full | coupled:one-to-one | points | moments");
-  app.add_option("--dof", s.dof, "4 (v_x, v_y, v_z, omega_z) or 6")->check(CLI::IsMember({4, 6}));
-  app.add_option("--gain", s.gain, "lambda, 1/s (default: the method's)")->check(CLI::PositiveNumber);
+  app.add_option("--dof", s.dof, "4 (v_x, v_y, v_z, omega_z) or 6")->check(siftvs::apps::oneOf({4, 6}));
+  app.add_option("--gain", s.gain, "lambda, 1/s (default: the method's)")->check(siftvs::apps::above(0.0));
   app.add_option("--desired-depth", s.desiredDepth,
                  "Z*: the target's depth along the optical axis at the reference pose, m (0.6 with --simulate)")
-      ->check(CLI::PositiveNumber);
+      ->check(siftvs::apps::above(0.0));
   app.add_option("--robot", s.robot, "none (dry run: the twist logged, nothing moves) | camera-sim | viper850-sim")
-      ->transform(CLI::CheckedTransformer(nameMap<RobotKind>()));
+      ->transform(apps::namedChoice(nameMap<RobotKind>()));
   app.add_option("--start", s.start,
                  "a simulated robot's start: \"dx dy dz rx ry rz\" from the goal, mm and deg, goal camera frame");
   app.add_option("--max-iterations", s.maxIterations, "frames at most (0: until the input ends; 1000 with --simulate)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(siftvs::apps::atLeast(0.0));
   app.add_option("--period", s.period, "control period, s (a simulated robot holds each twist this long)")
-      ->check(CLI::PositiveNumber);
+      ->check(siftvs::apps::above(0.0));
+  apps::addPerceptionOptions(app, s.sift, s.match);
   app.add_flag("--headless", s.headless, "no window (no X display needed)");
   app.add_option("--log", s.log, "CSV log: one row per frame (matches, error, twist, stage times)");
   app.add_option("--record", s.record, "video of the annotated view (mp4)");

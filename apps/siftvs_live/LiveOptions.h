@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <siftvs/EnumNames.h>
+#include <siftvs/perception/Options.h>
 
 namespace siftvs::live
 {
@@ -64,6 +65,10 @@ struct LiveSettings
   std::string start = "0 0 0 0 0 0";     //!< --start: a simulated robot's start from the goal, mm and deg
   int maxIterations = 0;                 //!< --max-iterations (0: until the input ends; 1000 with --simulate)
   double period = 0.04;                  //!< --period, s
+
+  // the perception: --downscale, --max-features, --geometry, --no-refine, ... (the library's defaults)
+  perception::SiftOptions sift;   //!< extraction settings
+  perception::MatchOptions match; //!< matching settings
 
   // output
   bool headless = false;  //!< --headless: no window

@@ -4,8 +4,8 @@
 // robot none (a dry run: the twist it would command, logged and shown), ViSP's vpSimulatorCamera or
 // vpSimulatorViper850. A window shows the matches and features over each frame and plots the error and
 // the twist; --headless runs without it. Ctrl-C, q, Escape, a click or a closed window stop the robot first.
-// Exit status: 0 settled, or the input ended (a video's last frame), or the iteration limit of a dry run;
-// 1 any other stop (too few matches, a robot limit, an error, an interrupt); 2 bad arguments.
+// Exit status (ExitStatus.h): 0 settled, 1 a failure (too few matches, a robot limit, an error), 2 refused
+// arguments or inputs, 3 the input ended (a video's last frame), 4 the iteration limit, 130 interrupted.
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -26,11 +26,13 @@
 #include <siftvs/perception/SiftMatcher.h>
 
 #include "AnnotatedView.h"
+#include "ExitStatus.h"
 #include "FrameRate.h"
 #include "LiveLog.h"
 #include "LiveOptions.h"
 #include "LiveRig.h"
 #include "LiveView.h"
+#include "Usage.h"
 #include "WindowLoss.h"
 
 namespace
@@ -84,6 +86,19 @@ vpImage<unsigned char> referenceImage(const LiveSettings &s, LiveRig &rig, LiveV
 }
 
 
+// a reference of another size than the camera's frames is refused before the loop starts
+void requireSameSize(const vpImage<unsigned char> &reference, const vpImage<unsigned char> &frame)
+{
+  if (reference.getWidth() != frame.getWidth() || reference.getHeight() != frame.getHeight()) {
+    throw Exception(Exception::Code::InvalidArgument,
+                    "the reference is " + std::to_string(reference.getWidth()) + "x" +
+                        std::to_string(reference.getHeight()) + " px and the input's frames are " +
+                        std::to_string(frame.getWidth()) + "x" + std::to_string(frame.getHeight()) +
+                        ": give a reference taken by this camera at this resolution");
+  }
+}
+
+
 // the controller of --method, --dof, --gain, --desired-depth
 std::unique_ptr<siftvs::control::TwistController> controllerOf(const LiveSettings &s)
 {
@@ -97,24 +112,6 @@ std::unique_ptr<siftvs::control::TwistController> controllerOf(const LiveSetting
 }
 
 
-// the exit status of an outcome (the header comment)
-int exitStatusOf(const siftvs::control::LoopOutcome &outcome, const LiveSettings &s,
-                 const siftvs::perception::GrabberObserver &observer)
-{
-  using siftvs::control::StopReason;
-  if (outcome.reason == StopReason::Settled) {
-    return EXIT_SUCCESS;
-  }
-  if (outcome.reason == StopReason::PerceptionError && observer.ended()) { // no frame left, not a failed one
-    return EXIT_SUCCESS;
-  }
-  if (outcome.reason == StopReason::IterationLimit && s.robot == RobotKind::None) {
-    return EXIT_SUCCESS;
-  }
-  return EXIT_FAILURE;
-}
-
-
 // everything after the command line
 int run(const LiveSettings &s)
 {
@@ -122,14 +119,16 @@ int run(const LiveSettings &s)
   stopOnWindowLoss(rig.robot());
   std::cout << "siftvs_live: " << rig.description() << "\n";
 
-  siftvs::perception::SiftMatcher matcher(rig.camera());
+  siftvs::perception::SiftMatcher matcher(rig.camera(), s.sift, s.match);
   const AnnotatedView drawing(rig.camera(), s.desiredDepth);
   ViewOptions viewOptions;
   viewOptions.window = !s.headless;
   viewOptions.record = s.record;
   viewOptions.screenshot = s.screenshot;
   LiveView view(drawing, viewOptions, g_interrupt);
-  matcher.setReference(referenceImage(s, rig, view));
+  const vpImage<unsigned char> reference = referenceImage(s, rig, view);
+  requireSameSize(reference, rig.firstFrame());
+  matcher.setReference(reference);
   siftvs::perception::GrabberObserver observer(rig.grabber(), matcher, rig.observerOptions());
   KeepingObserver keeping(observer);
   view.follow(keeping);
@@ -152,8 +151,7 @@ int run(const LiveSettings &s)
     loop.setGroundTruth([&rig] { return rig.goalMc(); }); // logged and scored only
   }
   const siftvs::control::LoopOutcome outcome = loop.run();
-  std::cout << "siftvs_live: " << siftvs::control::toString(outcome.reason) << " after " << outcome.iterations
-            << " iterations: " << outcome.message << "\n";
+  std::cout << "siftvs_live: " << endOfRun(outcome) << "\n";
   std::cout << "siftvs_live: " << rate.summary() << "\n";
   if (s.robot != RobotKind::None && !s.simulate.empty()) {
     const vpHomogeneousMatrix cdMc = rig.goalMc();
@@ -161,7 +159,7 @@ int run(const LiveSettings &s)
               << " mm and " << vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta())
               << " deg from the goal\n";
   }
-  return exitStatusOf(outcome, s, observer);
+  return static_cast<int>(exitStatusOf(outcome));
 }
 
 } // namespace
@@ -178,11 +176,10 @@ int main(int argc, char **argv)
     validate(settings);
   }
   catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return siftvs::apps::exitOnParseError(app, e, "siftvs_live");
   }
   catch (const Exception &e) {
-    std::cerr << "siftvs_live: " << e.getStringMessage() << "\n";
-    return 2;
+    return siftvs::apps::refuseUsage("siftvs_live", e.getStringMessage());
   }
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);

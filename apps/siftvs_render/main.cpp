@@ -8,6 +8,7 @@
 #include <siftvs/sim/SceneSetup.h>
 
 #include "DepthFile.h"
+#include "Usage.h"
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
@@ -24,7 +25,6 @@ namespace
 using namespace siftvs::sim;
 
 constexpr int kExitRuntimeError = 1;
-constexpr int kExitUsage = 2;
 constexpr int kMaxSide = 8192;
 
 // Command-line settings.
@@ -104,8 +104,8 @@ int main(int argc, char **argv)
   app.add_option("--scene", args.scene, "katana, free, objects, poster, tabletop, tabletop_b, or an MJCF file")
       ->required();
   app.add_option("--texture", args.texture, "image (PNG, JPEG, ...) replacing the target texture");
-  app.add_option("--width", args.width, "image width in pixels")->check(CLI::Range(1, kMaxSide));
-  app.add_option("--height", args.height, "image height in pixels")->check(CLI::Range(1, kMaxSide));
+  app.add_option("--width", args.width, "image width in pixels")->check(siftvs::apps::between(1, kMaxSide));
+  app.add_option("--height", args.height, "image height in pixels")->check(siftvs::apps::between(1, kMaxSide));
   app.add_option("--pose", args.pose, "\"dx dy dz rx ry rz\": displacement, mm and deg");
   app.add_option("--out", args.out, "output colour image (.png, .jpg, ...)")->required();
   app.add_option("--depth", args.depth,
@@ -119,23 +119,17 @@ int main(int argc, char **argv)
       siftvs::sim::parseDisplacement(args.pose);
     }
   }
-  catch (const CLI::CallForHelp &) {
-    std::cout << app.help();
-    return 0;
-  }
   catch (const CLI::ParseError &e) {
-    std::cerr << "siftvs_render: " << e.what() << "\n\n" << app.help();
-    return kExitUsage;
+    return siftvs::apps::exitOnParseError(app, e, "siftvs_render");
   }
   catch (const siftvs::Exception &e) {
-    std::cerr << "siftvs_render: --pose: " << e.what() << "\n\n" << app.help();
-    return kExitUsage;
+    return siftvs::apps::refuseUsage("siftvs_render", std::string("--pose: ") + e.what());
   }
   try {
     return run(args);
   }
   catch (const siftvs::Exception &e) {
     std::cerr << "siftvs_render: " << e.what() << '\n';
-    return e.code() == siftvs::Exception::Code::InvalidArgument ? kExitUsage : kExitRuntimeError;
+    return e.code() == siftvs::Exception::Code::InvalidArgument ? siftvs::apps::kExitUsage : kExitRuntimeError;
   }
 }

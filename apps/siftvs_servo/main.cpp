@@ -41,9 +41,9 @@ void addRunOptions(CLI::App &app, RunConfig &config, std::string &method, std::s
 void addLegacyMethodOptions(CLI::App &app, std::string &scheme, std::string &controller)
 {
   app.add_option("--scheme", scheme, "decoupled | coupled | points | moments | photometric (or use --method)")
-      ->check(CLI::IsMember(siftvs::namesOf<siftvs::control::FeatureScheme>()));
+      ->check(siftvs::apps::oneOfNames(siftvs::namesOf<siftvs::control::FeatureScheme>()));
   app.add_option("--controller", controller, "full (whole L) | one-to-one (diagonal of L)")
-      ->check(CLI::IsMember({"full", "one-to-one"}));
+      ->check(siftvs::apps::oneOfNames({"full", "one-to-one"}));
 }
 
 
@@ -94,7 +94,6 @@ int run(const RunConfig &config)
 int main(int argc, char **argv)
 {
   CLI::App app{"siftvs_servo: visual servoing with weighted moments of SIFT features, in MuJoCo"};
-  app.failure_message(CLI::FailureMessage::help); // wrong arguments: the message, then the usage
   RunConfig config;
   config.plotScript = siftvs::apps::defaultPlotScript();
   siftvs::apps::DeferredOptions deferred;
@@ -114,11 +113,10 @@ int main(int argc, char **argv)
     config.controller.method = methodOf(method, scheme, controller);
   }
   catch (const CLI::ParseError &e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return siftvs::apps::exitOnParseError(app, e, "siftvs_servo");
   }
   catch (const siftvs::Exception &e) {
-    std::cerr << "siftvs_servo: " << e.what() << "\n\n" << app.help() << std::endl;
-    return 2;
+    return siftvs::apps::refuseUsage("siftvs_servo", e.what());
   }
   if (noPlots) {
     config.plotScript.clear();

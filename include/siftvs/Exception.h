@@ -47,7 +47,8 @@ public:
     NotInitialized,        //!< a method called before the data it needs was built
     IoError,               //!< a file could not be read or written
     ModelError,            //!< a simulator model could not be loaded or compiled
-    RenderError            //!< the off-screen GL context or rendering failed
+    RenderError,           //!< the off-screen GL context or rendering failed
+    EndOfInput             //!< the image source has no frame left (a recorded video's end): not a failure
   };
 
   //! Builds an exception with a reason code and a human-readable message.
@@ -61,6 +62,7 @@ public:
   {
     switch (reason) {
     case Code::IoError:
+    case Code::EndOfInput:
       return vpException::ioError;
     case Code::NotInitialized:
       return vpException::notInitialized;

@@ -185,7 +185,11 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
       throw Exception(Exception::Code::NotInitialized,
                       "photometric: ControllerConfig::referenceImage (and camera) must hold the reference image");
     }
-    return std::make_unique<PhotometricController>(settings, *config.referenceImage, config.camera);
+    if (!config.camera) { // ViSP's default intrinsics would servo on the wrong geometry without a word
+      throw Exception(Exception::Code::NotInitialized,
+                      "photometric: ControllerConfig::camera must hold the intrinsics of the reference image");
+    }
+    return std::make_unique<PhotometricController>(settings, *config.referenceImage, *config.camera);
   }
   return std::make_unique<ImageMomentsController>(settings);
 }

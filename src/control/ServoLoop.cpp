@@ -41,8 +41,9 @@ bool observeInto(Observer &observer, bool image, Correspondences &correspondence
   }
   catch (const Exception &e) {
     record.observation = observer.lastStats();
-    outcome.reason =
-        e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches : StopReason::PerceptionError;
+    outcome.reason = e.code() == Exception::Code::TooFewCorrespondences ? StopReason::TooFewMatches
+                     : e.code() == Exception::Code::EndOfInput          ? StopReason::InputEnded
+                                                                        : StopReason::PerceptionError;
     outcome.message = e.what();
     return false;
   }

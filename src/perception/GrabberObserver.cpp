@@ -51,7 +51,7 @@ void GrabberObserver::acquire()
 {
   if (m_options.ended && m_options.ended()) {
     m_ended = true;
-    throw Exception(Exception::Code::IoError,
+    throw Exception(Exception::Code::EndOfInput,
                     "GrabberObserver: the input ended after " + std::to_string(m_frames) + " frames");
   }
   try {

@@ -18,14 +18,17 @@ namespace siftvs::control
 namespace
 {
 
-// the code of the exception f throws, or a failure
+// the code of the exception f throws (its message into \p message), or a failure
 template <typename F>
-Exception::Code codeOf(F &&f)
+Exception::Code codeOf(F &&f, std::string *message = nullptr)
 {
   try {
     f();
   }
   catch (const Exception &e) {
+    if (message != nullptr) {
+      *message = e.what();
+    }
     return e.code();
   }
   ADD_FAILURE() << "no exception";
@@ -101,7 +104,8 @@ TEST(ControllerFactory, BuildsTheRightController)
   EXPECT_NE(dynamic_cast<const ImageMomentsController *>(makeController(config).get()), nullptr);
   config.method = Method::parse("photometric");
   config.referenceImage = texturedImage(240, 320);
-  config.camera.initPersProjWithoutDistortion(250, 250, 159.5, 119.5);
+  config.camera.emplace();
+  config.camera->initPersProjWithoutDistortion(250, 250, 159.5, 119.5);
   const auto photometric = makeController(config);
   EXPECT_NE(dynamic_cast<const PhotometricController *>(photometric.get()), nullptr);
   EXPECT_TRUE(photometric->servoesOnImage());
@@ -117,8 +121,16 @@ TEST(ControllerFactory, PhotometricTakesViSPsGainAndNeedsTheReferenceImage)
   EXPECT_FALSE(photometric.robust) << "a baseline takes no SIFT-moment setting";
   EXPECT_DOUBLE_EQ(configFor(Method::parse("points"), config).gain, 3.0) << "the others keep the caller's gain";
   EXPECT_EQ(codeOf([&] { makeController(photometric); }), Exception::Code::NotInitialized);
+  // a reference image without its intrinsics: refused, not servoed with ViSP's default camera
+  ControllerConfig noCamera = photometric;
+  noCamera.referenceImage = texturedImage(240, 320);
+  std::string message;
+  EXPECT_EQ(codeOf([&] { makeController(noCamera); }, &message), Exception::Code::NotInitialized);
+  EXPECT_NE(message.find("ControllerConfig::camera"), std::string::npos) << message;
   ControllerConfig small = photometric;
   small.referenceImage = std::make_shared<const vpImage<unsigned char>>(60, 80, 128);
+  small.camera.emplace();
+  small.camera->initPersProjWithoutDistortion(250, 250, 39.5, 29.5);
   EXPECT_EQ(codeOf([&] { makeController(small); }), Exception::Code::InvalidArgument);
 }
 

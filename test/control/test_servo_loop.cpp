@@ -27,7 +27,8 @@ class ScriptedObserver : public Observer
 public:
   int calls = 0;
   int throwAt = -1;
-  bool tooFew = true; // TooFewCorrespondences, else another siftvs::Exception
+  bool tooFew = true; // TooFewCorrespondences, else another siftvs::Exception (\p code)
+  Exception::Code code = Exception::Code::InvalidArgument;
 
   void observe(Correspondences &out) override
   {
@@ -36,8 +37,7 @@ public:
     m_stats.times.render = 1.0;
     if (calls++ == throwAt) {
       m_stats.inliers = 1;
-      throw Exception(tooFew ? Exception::Code::TooFewCorrespondences : Exception::Code::InvalidArgument,
-                      tooFew ? "only 1 match" : "bad image");
+      throw Exception(tooFew ? Exception::Code::TooFewCorrespondences : code, tooFew ? "only 1 match" : "bad image");
     }
     out.assign(3, Correspondence{});
   }
@@ -249,6 +249,19 @@ TEST(ServoLoop, OtherPerceptionFailuresAreReportedAsSuch)
   p.observer.tooFew = false;
   EXPECT_EQ(runLoop(p).reason, StopReason::PerceptionError);
   EXPECT_TRUE(p.robot.applied.empty());
+  EXPECT_EQ(p.robot.stops, 1);
+}
+
+TEST(ServoLoop, TheEndOfTheInputIsItsOwnStop)
+{
+  Parts p;
+  p.observer.throwAt = 3;
+  p.observer.tooFew = false;
+  p.observer.code = Exception::Code::EndOfInput;
+  const LoopOutcome o = runLoop(p);
+  EXPECT_EQ(o.reason, StopReason::InputEnded);
+  EXPECT_EQ(toString(o.reason), "input ended");
+  EXPECT_EQ(o.iterations, 3);
   EXPECT_EQ(p.robot.stops, 1);
 }
 

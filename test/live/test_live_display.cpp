@@ -53,9 +53,9 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
                                 (d / "reference.png").string() + "' " + intrinsicsArguments() + " --robot none";
   ASSERT_EQ(runLive(arguments + " --screenshot '" + (d / "window.png").string() + "'", d / "window.txt",
                     "xvfb-run -a -s '-screen 0 1280x1024x24' "),
-            0)
+            3) // the one-frame video's end
       << readText(d / "window.txt");
-  ASSERT_EQ(runLive(arguments + " --headless --screenshot '" + (d / "drawn.png").string() + "'", d / "drawn.txt"), 0)
+  ASSERT_EQ(runLive(arguments + " --headless --screenshot '" + (d / "drawn.png").string() + "'", d / "drawn.txt"), 3)
       << readText(d / "drawn.txt");
   const cv::Mat window = cv::imread((d / "window.png").string(), cv::IMREAD_COLOR);
   const cv::Mat drawn = cv::imread((d / "drawn.png").string(), cv::IMREAD_COLOR);

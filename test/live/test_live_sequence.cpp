@@ -50,7 +50,10 @@ TEST(LiveSequence, TheDryRunsTwistPointsBackToTheReferenceAndShrinks)
       runLive("--video '" + (d / "frame%03d.png").string() + "' --reference '" + (d / "reference.png").string() + "' " +
                   intrinsicsArguments() + " --robot none --headless --log '" + (d / "log.csv").string() + "'",
               d / "out.txt");
-  ASSERT_EQ(status, 0) << readText(d / "out.txt");
+  ASSERT_EQ(status, 3) << readText(d / "out.txt"); // the video's end: its own status, not a failure
+  EXPECT_NE(readText(d / "out.txt").find("the input ended after 10 iterations"), std::string::npos)
+      << readText(d / "out.txt");
+  EXPECT_EQ(readText(d / "out.txt").find("error"), std::string::npos) << readText(d / "out.txt");
   EXPECT_NE(readText(d / "out.txt").find("ended after 10 frames"), std::string::npos) << readText(d / "out.txt");
   const auto rows = readCsv(d / "log.csv");
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(kFrames));
@@ -116,7 +119,7 @@ TEST(LiveSequence, BadCommandLinesAreRefusedWithAReason)
                     out),
             1);
   EXPECT_NE(readText(out).find("cannot open --video"), std::string::npos) << readText(out);
-  // a reference of another size than the camera's images: the first frame stops the run, and says why
+  // a reference of another size than the camera's images: refused before the loop starts, and says why
   vpImage<unsigned char> small;
   vpImageConvert::convert(siftvs::perception::test::makeTexture(cv::Size(320, 240), 5), small);
   writePng(small, dir.path() / "small.png");
@@ -124,9 +127,10 @@ TEST(LiveSequence, BadCommandLinesAreRefusedWithAReason)
   EXPECT_EQ(runLive("--video '" + (dir.path() / "frame%03d.png").string() + "' --reference '" +
                         (dir.path() / "small.png").string() + "' --headless " + intrinsicsArguments(),
                     out),
-            1);
-  EXPECT_NE(readText(out).find("perception error"), std::string::npos) << readText(out);
-  EXPECT_NE(readText(out).find("640x480 but the reference is 320x240"), std::string::npos) << readText(out);
+            2);
+  EXPECT_EQ(readText(out).find("iterations"), std::string::npos) << readText(out);
+  EXPECT_NE(readText(out).find("the reference is 320x240 px and the input's frames are 640x480"), std::string::npos)
+      << readText(out);
   EXPECT_EQ(runLive("--v4l2 /dev/video-none --capture-reference --after 0 --headless " + intrinsicsArguments(), out),
             1);
   EXPECT_NE(readText(out).find("cannot open --v4l2 /dev/video-none"), std::string::npos) << readText(out);

@@ -94,7 +94,7 @@ TEST(LiveInput, TakesTheReferenceFromTheInputAndTheCameraFromACalibrationFile)
                                 "--intrinsics '" + (d / "camera.xml").string() +
                                 "' --camera-name Poster --desired-depth 0.6 --robot none --headless --log '" +
                                 (d / "log.csv").string() + "'";
-  ASSERT_EQ(runLive(arguments, d / "out.txt"), 0) << readText(d / "out.txt");
+  ASSERT_EQ(runLive(arguments, d / "out.txt"), 3) << readText(d / "out.txt"); // the video's end
   const auto rows = readCsv(d / "log.csv");
   ASSERT_EQ(rows.size(), 3u); // frames 4-6; 1-3 went to the reference
   for (const auto &r : rows) {

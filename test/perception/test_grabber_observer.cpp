@@ -1,5 +1,5 @@
 // GrabberObserver: one frame per observe() from any vpFrameGrabber, matched against the reference; the
-// grabber's failures, an empty frame and the end of the input as IoError naming the frame; grey and colour
+// grabber's failures and an empty frame as IoError naming the frame, the end of the input as EndOfInput; grey and colour
 // grabbers alike; the frame alone (observeImage) for the photometric method. PlaneImageGrabber: ViSP's image simulator as a grabber that follows a pose.
 #include <algorithm>
 #include <climits>
@@ -166,7 +166,7 @@ TEST_F(GrabberObserverTest, SaysWhenTheInputEnded)
   observer.observe(c);
   EXPECT_FALSE(observer.ended());
   std::string message;
-  EXPECT_EQ(codeOf([&] { observer.observe(c); }, &message), Exception::Code::IoError);
+  EXPECT_EQ(codeOf([&] { observer.observe(c); }, &message), Exception::Code::EndOfInput);
   EXPECT_NE(message.find("ended after 2 frames"), std::string::npos) << message;
   EXPECT_TRUE(observer.ended());
   EXPECT_EQ(observer.frames(), 2u);

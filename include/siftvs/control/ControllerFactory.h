@@ -16,6 +16,7 @@
 #define SIFTVS_CONTROL_CONTROLLERFACTORY_H
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -111,7 +112,8 @@ struct ControllerConfig
     camera's intrinsics at its resolution (pixels; no distortion).
   */
   std::shared_ptr<const vpImage<unsigned char>> referenceImage;
-  vpCameraParameters camera; //!< photometric only: the intrinsics of referenceImage and of the current images
+  //! photometric only: the intrinsics of referenceImage and of the current images (no default: refused when unset)
+  std::optional<vpCameraParameters> camera;
 };
 
 /*!

@@ -25,7 +25,8 @@ enum class StopReason
   PerceptionError, //!< the observer failed otherwise
   ControllerError, //!< no sound twist: degenerate correspondences, singular interaction matrix, NaN
   RobotLimit,      //!< the robot stopped: joint or workspace limit, unreachable, fault
-  Interrupted      //!< LoopOptions::interrupt was raised (Ctrl-C)
+  Interrupted,     //!< LoopOptions::interrupt was raised (Ctrl-C)
+  InputEnded       //!< the observer's source had no frame left (Exception::Code::EndOfInput: a video's end)
 };
 
 } // namespace siftvs::control
@@ -37,13 +38,14 @@ struct siftvs::EnumNames<siftvs::control::StopReason>
   using E = siftvs::control::StopReason;             //!< the enum named
   static constexpr const char *what = "stop reason"; //!< for error messages
   //! one name each
-  static constexpr std::array<EnumName<E>, 7> table = {{{E::Settled, "settled"},
+  static constexpr std::array<EnumName<E>, 8> table = {{{E::Settled, "settled"},
                                                         {E::IterationLimit, "iteration limit"},
                                                         {E::TooFewMatches, "too few matches"},
                                                         {E::PerceptionError, "perception error"},
                                                         {E::ControllerError, "controller error"},
                                                         {E::RobotLimit, "robot limit"},
-                                                        {E::Interrupted, "interrupted"}}};
+                                                        {E::Interrupted, "interrupted"},
+                                                        {E::InputEnded, "input ended"}}};
 };
 
 namespace siftvs::control

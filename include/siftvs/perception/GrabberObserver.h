@@ -28,7 +28,8 @@ struct GrabberObserverOptions
   */
   bool colour = false;
   /*!
-    Checked before each frame: when set and true, observe() throws IoError ("the input ended"), e.g.
+    Checked before each frame: when set and true, observe() throws EndOfInput ("the input ended"; the
+    loop stops with StopReason::InputEnded), e.g.
     `[&] { return reader.end(); }` for a vpVideoReader.
   */
   std::function<bool()> ended;
