@@ -10,7 +10,8 @@ namespace siftvs::apps
 // where the scene and the reference come from
 void addSceneOptions(CLI::App &app, experiments::SimulatedServoSpec &spec, DeferredOptions &deferred)
 {
-  app.add_option("--scene", spec.scene.scene, "katana | free | objects | poster | tabletop | tabletop_b | FILE.xml")
+  app.add_option("--scene", spec.scene.scene,
+                 "katana | free | objects | poster | tabletop | tabletop_b | sparse | FILE.xml")
       ->required();
   app.add_option("--texture", spec.scene.texture, "replacement target texture (PNG or JPEG)")->check(CLI::ExistingFile);
   app.add_option("--width", spec.scene.render.width, "image width, px")->check(between(64, 4096));

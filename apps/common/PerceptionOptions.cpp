@@ -10,6 +10,10 @@ void addPerceptionOptions(CLI::App &app, perception::SiftOptions &sift, percepti
   app.add_option("--max-features", sift.maxFeatures, "keep the N strongest keypoints (0: all)")->check(atLeast(0.0));
   app.add_option("--downscale", sift.downscale, "detect on an image scaled by this factor, (0, 1]")
       ->check(between(0.05, 1.0));
+  app.add_option("--sparse-keypoints", sift.sparseKeypoints,
+                 "a reference with fewer keypoints than this at --downscale is detected at full resolution, and "
+                 "so are the current images (0: never)")
+      ->check(atLeast(0.0));
   app.add_option("--min-matches", match.minMatches, "fewest verified matches to go on")->check(between(5, 100000));
   app.add_option("--geometry", match.geometry, "outlier model: homography (planar target) | fundamental | none")
       ->transform(choices<perception::Geometry>());

@@ -20,7 +20,7 @@ CLI::Validator choices()
   return namedChoice(nameMap<Enum>());
 }
 
-//! --octave-layers, --max-features, --downscale, --min-matches, --geometry, --full-matcher, --estimator,
+//! --octave-layers, --max-features, --downscale, --sparse-keypoints, --min-matches, --geometry, --full-matcher, --estimator,
 //! --no-tracking, --no-follow, --no-refine, into \p sift and \p match.
 void addPerceptionOptions(CLI::App &app, perception::SiftOptions &sift, perception::MatchOptions &match);
 

@@ -101,7 +101,7 @@ int main(int argc, char **argv)
                "and rx ry rz in deg, all in the reference camera frame (x right, y down, z forward), rotation\n"
                "R = Rx(rx) Ry(ry) Rz(rz); the camera is put at wMc_ref * [R t]."};
   Arguments args;
-  app.add_option("--scene", args.scene, "katana, free, objects, poster, tabletop, tabletop_b, or an MJCF file")
+  app.add_option("--scene", args.scene, "katana, free, objects, poster, tabletop, tabletop_b, sparse, or an MJCF file")
       ->required();
   app.add_option("--texture", args.texture, "image (PNG, JPEG, ...) replacing the target texture");
   app.add_option("--width", args.width, "image width in pixels")->check(siftvs::apps::between(1, kMaxSide));

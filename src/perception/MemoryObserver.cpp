@@ -187,7 +187,12 @@ std::vector<control::ViewCandidate> MemoryObserver::localize()
     SiftMatcher &matcher = m.matcherOf(view);
     matcher.resetTracking();
     try {
-      SiftMatcherInternals::matchExtracted(matcher, m.m_image, features, m.m_scratch);
+      if (matcher.detectionOptions() == m.m_extractor.options()) {
+        SiftMatcherInternals::matchExtracted(matcher, m.m_image, features, m.m_scratch);
+      }
+      else { // a sparse view detects at full resolution: the shared features are not its own
+        matcher.match(m.m_image, m.m_scratch);
+      }
     }
     catch (const Exception &e) {
       if (e.code() == Exception::Code::TooFewCorrespondences) {
@@ -222,7 +227,8 @@ void MemoryObserver::observe(std::size_t view, Correspondences &out)
   }
   SiftMatcher &matcher = m.matcherOf(view);
   try {
-    if (m.m_extracted) { // this image's features are there already (localize(), another view): reused
+    if (m.m_extracted && matcher.detectionOptions() == m.m_extractor.options()) { // this image's features are
+                                                                                  // there already: reused
       SiftMatcherInternals::matchExtracted(matcher, m.m_image, m.features(), out);
     }
     else { // followed after a verified frame, as one reference is (FollowOptions), else detected by the matcher

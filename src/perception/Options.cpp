@@ -44,6 +44,9 @@ void validate(const SiftOptions &o)
   if (!detail::isPositiveFinite(o.sigma)) {
     reject(where, "sigma", "must be finite and > 0 px", o.sigma);
   }
+  if (o.sparseKeypoints < 0) {
+    reject(where, "sparseKeypoints", "must be >= 0 (0 = never adapt)", o.sparseKeypoints);
+  }
 }
 
 // field-by-field comparison (the struct has no padding-sensitive members)
@@ -51,7 +54,7 @@ bool operator==(const SiftOptions &a, const SiftOptions &b)
 {
   return a.octaveLayers == b.octaveLayers && a.maxFeatures == b.maxFeatures && a.downscale == b.downscale &&
          a.contrastThreshold == b.contrastThreshold && a.edgeThreshold == b.edgeThreshold && a.sigma == b.sigma &&
-         a.correctUpsamplingOffset == b.correctUpsamplingOffset;
+         a.correctUpsamplingOffset == b.correctUpsamplingOffset && a.sparseKeypoints == b.sparseKeypoints;
 }
 
 // negation of operator==

@@ -61,6 +61,20 @@ std::shared_ptr<const Reference> Reference::build(const cv::Mat &gray, const vpC
   std::shared_ptr<Reference> ref(new Reference()); // the constructor is private, so no make_shared
   SiftExtractor extractor(options);
   extractor.extract(gray, ref->m_keypoints, ref->m_descriptors);
+  ref->m_detection = options;
+  if (options.downscale < 1.0 && ref->m_keypoints.size() < static_cast<std::size_t>(options.sparseKeypoints)) {
+    // a sparse reference: full resolution finds the small structure the downscaled image smoothed away
+    SiftOptions full = options;
+    full.downscale = 1.0;
+    std::vector<cv::KeyPoint> keypoints;
+    cv::Mat descriptors;
+    SiftExtractor(full).extract(gray, keypoints, descriptors);
+    if (keypoints.size() > ref->m_keypoints.size()) {
+      ref->m_keypoints = std::move(keypoints);
+      ref->m_descriptors = descriptors;
+      ref->m_detection = full;
+    }
+  }
   ref->m_points.reserve(ref->m_keypoints.size());
   for (const cv::KeyPoint &kp : ref->m_keypoints) {
     ref->m_points.push_back(toSiftPoint(kp, cam));

@@ -73,6 +73,11 @@ public:
   const vpCameraParameters &camera() const { return m_cam; }
   //! Extraction settings given to create().
   const SiftOptions &siftOptions() const { return m_options; }
+  /*!
+    The settings the keypoints were detected with: siftOptions(), or with downscale 1 when the reference was
+    sparse at siftOptions().downscale (SiftOptions::sparseKeypoints). Current images are detected with these.
+  */
+  const SiftOptions &detectionOptions() const { return m_detection; }
   //! Number of keypoints.
   std::size_t size() const { return m_keypoints.size(); }
   //! Wall time create() spent extracting and indexing, ms.
@@ -93,6 +98,7 @@ private:
   cv::Size m_imageSize;
   vpCameraParameters m_cam;
   SiftOptions m_options;
+  SiftOptions m_detection;
   double m_buildMs = 0.0;
 };
 

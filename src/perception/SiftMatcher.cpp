@@ -76,6 +76,7 @@ std::string toString(DetectReason reason) { return nameOf(reason); }
 SiftMatcher::Impl::Impl(const vpCameraParameters &cam, const SiftOptions &siftOptions, const MatchOptions &matchOptions)
   : m_cam(cam),
     m_matchOptions(validated(matchOptions)),
+    m_requested(siftOptions),
     m_extractor(siftOptions),
     m_ratioMatcher(matchOptions.ratio, matchOptions.mutualCheck),
     m_indexMatcher(matchOptions.ratio, matchOptions.mutualCheck, matchOptions.kdTreeChecks),
@@ -129,13 +130,13 @@ SiftMatcher &SiftMatcher::operator=(SiftMatcher &&other) = default;
 // ViSP overload: zero-copy view
 void SiftMatcher::setReference(const vpImage<unsigned char> &I)
 {
-  setReference(Reference::create(I, m_impl->m_cam, m_impl->m_extractor.options()));
+  setReference(Reference::create(I, m_impl->m_cam, m_impl->m_requested));
 }
 
 // OpenCV overload: gray pass-through or conversion inside Reference::create
 void SiftMatcher::setReference(const cv::Mat &image)
 {
-  setReference(Reference::create(image, m_impl->m_cam, m_impl->m_extractor.options()));
+  setReference(Reference::create(image, m_impl->m_cam, m_impl->m_requested));
 }
 
 void SiftMatcher::setReference(std::shared_ptr<const Reference> reference)
@@ -157,7 +158,7 @@ void SiftMatcher::Impl::setReference(std::shared_ptr<const Reference> reference)
     throw Exception(Exception::Code::InvalidArgument,
                     "SiftMatcher::setReference: the reference was made with other camera intrinsics");
   }
-  if (reference->siftOptions() != m_extractor.options()) {
+  if (reference->siftOptions() != m_requested) {
     throw Exception(Exception::Code::InvalidArgument,
                     "SiftMatcher::setReference: the reference was extracted with other SiftOptions (scales and "
                     "positions would not be comparable)");
@@ -171,6 +172,9 @@ void SiftMatcher::Impl::setReference(std::shared_ptr<const Reference> reference)
   }
   if (m_matchOptions.refine.enabled) {
     m_refiner.setReference(reference->grayImage()); // cannot throw: a Reference's image is non-empty CV_8UC1
+  }
+  if (reference->detectionOptions() != m_extractor.options()) { // a sparse reference was detected at full resolution
+    m_extractor = SiftExtractor(reference->detectionOptions());
   }
   m_follower.setReference(reference->keypoints(), reference->imageSize());
   m_reference = std::move(reference);
@@ -205,7 +209,9 @@ const cv::Mat &SiftMatcher::lastModel() const { return m_impl->m_model; }
 
 const vpCameraParameters &SiftMatcher::cameraParameters() const { return m_impl->m_cam; }
 
-const SiftOptions &SiftMatcher::siftOptions() const { return m_impl->m_extractor.options(); }
+const SiftOptions &SiftMatcher::siftOptions() const { return m_impl->m_requested; }
+
+const SiftOptions &SiftMatcher::detectionOptions() const { return m_impl->m_extractor.options(); }
 
 const MatchOptions &SiftMatcher::matchOptions() const { return m_impl->m_matchOptions; }
 
@@ -266,6 +272,7 @@ void SiftMatcher::Impl::matchGray(const cv::Mat &gray, double conversionMs, Corr
   m_model.release();
   m_stats = MatchStats();
   m_stats.referenceKeypoints = ref.size();
+  m_stats.detectionScale = m_extractor.options().downscale;
 
   bool refined = false;
   if (mayFollow(given != nullptr) && tryFollowed(gray)) {

@@ -107,7 +107,8 @@ struct SiftMatcher::Impl
 
   vpCameraParameters m_cam;
   MatchOptions m_matchOptions;
-  SiftExtractor m_extractor;
+  SiftOptions m_requested;   //!< the constructor's SiftOptions (a reference must have been asked with these)
+  SiftExtractor m_extractor; //!< detects the current images with the reference's detection options
   RatioMatcher m_ratioMatcher;
   IndexRatioMatcher m_indexMatcher;
   GuidedMatcher m_guidedMatcher;

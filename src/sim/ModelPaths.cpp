@@ -35,7 +35,8 @@ std::string scenePath(SceneKind kind)
                      : kind == SceneKind::Objects    ? "scene_objects.xml"
                      : kind == SceneKind::Poster     ? "scene_poster.xml"
                      : kind == SceneKind::Tabletop   ? "scene_tabletop.xml"
-                                                     : "scene_tabletop_b.xml";
+                     : kind == SceneKind::TabletopB  ? "scene_tabletop_b.xml"
+                                                     : "scene_sparse.xml";
   return (std::filesystem::path(defaultModelsDir()) / file).string();
 }
 

@@ -21,7 +21,8 @@ enum class SceneKind
   Objects,    //!< scene_objects.xml: boxes and cylinders on the target, Katana and free camera
   Poster,     //!< scene_poster.xml: a 0.8 x 0.6 m poster, a free 640x480 camera 0.60 m above it (the look-at protocol)
   Tabletop, //!< scene_tabletop.xml: ten distinct objects 3-28 cm tall on a table, the same free camera 0.50 m above the goal
-  TabletopB //!< scene_tabletop_b.xml: the tabletop's second arrangement (other objects, textures and layout)
+  TabletopB, //!< scene_tabletop_b.xml: the tabletop's second arrangement (other objects, textures and layout)
+  Sparse     //!< scene_sparse.xml: one small package (6 % of the image) on a plain table, as a real desk
 };
 
 /*!

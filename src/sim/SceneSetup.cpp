@@ -82,6 +82,9 @@ std::string resolveScenePath(const std::string &scene)
   if (scene == "tabletop_b") {
     return scenePath(SceneKind::TabletopB);
   }
+  if (scene == "sparse") {
+    return scenePath(SceneKind::Sparse);
+  }
   return scene;
 }
 

@@ -205,7 +205,9 @@ TEST(ControllerFactory, ConfigForGivesEachMethodWhatItTakes)
   config.robust = true;
   config.depthFeature = ScaleMode::Mean;
   config.gain = 3.0;
-  config.referenceImage = texturedImage(240, 320); // photometric's
+  config.referenceImage = texturedImage(240, 320); // photometric's, with its intrinsics
+  config.camera.emplace();
+  config.camera->initPersProjWithoutDistortion(250, 250, 159.5, 119.5);
   for (const Method &method : Method::all()) {
     const ControllerConfig c = configFor(method, config);
     EXPECT_EQ(c.method, method);

@@ -55,3 +55,7 @@ siftvs_add_gtest(test_visp_closed_loop
   SOURCES test_visp_closed_loop.cpp
   LIBS siftvs_perception_testing
   PROPERTIES LABELS "perception;closed_loop")
+siftvs_add_gtest(test_perception_sparse_reference
+  SOURCES test_sparse_reference.cpp
+  LIBS siftvs_perception_testing
+  PROPERTIES LABELS perception)

@@ -359,6 +359,7 @@ TEST(SiftMatcherOptions, DownscaleGivesFewerKeypoints)
 {
   SiftOptions half;
   half.downscale = 0.5;
+  half.sparseKeypoints = 0; // the downscale itself, not the sparse references' adaptation
   EXPECT_LT(referenceKeypoints(half), referenceKeypoints(fullResolution()));
 }
 

@@ -40,3 +40,11 @@ servo_cli_test(depth_feature_baseline 2 "depth feature" ${servo} --scene free --
 # the photometric baseline servoes on the rendered image (no SIFT) from a small displacement
 servo_cli_test(photometric_poster 0 "settled after [0-9]+ iterations, converged" ${servo} --scene poster --dof 6
   --method photometric --initial "10 -10 20 1 -1 3" --out ${out} --no-plots)
+# a sparse scene (one small package, 6 % of the image): from a start 514 mm and 91 deg off, the default
+# perception detects the sparse reference at full resolution and converges; the downscale fixed at 0.6
+# (the behaviour before SiftOptions::sparseKeypoints) stops at the first image with too few matches
+servo_cli_test(sparse_scene_converges 0 "settled after [0-9]+ iterations, converged" ${servo} --scene sparse --dof 6
+  --method decoupled:full --initial "-436.76 -258.91 78.92 -33.64 47.85 90.25" --out ${out} --no-plots)
+servo_cli_test(sparse_scene_fixed_downscale 1 "too few matches after 0 iterations" ${servo} --scene sparse --dof 6
+  --method decoupled:full --initial "-436.76 -258.91 78.92 -33.64 47.85 90.25" --sparse-keypoints 0 --out ${out}
+  --no-plots)

@@ -57,6 +57,17 @@ struct SiftOptions
     `enable_precise_upscale` (OpenCV >= 4.8), which fixes it at the source.
   */
   bool correctUpsamplingOffset = true;
+  /*!
+    Sparse references (a small object on a plain desk, a few hundred keypoints): when the reference image gives
+    fewer than this many keypoints at #downscale < 1, it is detected again at full resolution (downscale 1), and
+    the matcher detects the current frames at 1 too (MatchStats::detectionScale says which; SiftMatcher::
+    detectionOptions()). 0: never. Default 300, measured on the sparse scene (a 14 × 10.5 cm package, 6 % of a
+    640×480 image, 0.45 m away): 0.6 gives 117 reference keypoints and 86 verified matches at a start 20 mm and
+    20° off, 1 gives 404 and 228; the poster and tabletop references give 775–1000 at 0.6 and are unchanged
+    (docs/perception.md, "Sparse scenes"). Following by alignment pays the full-resolution detection only when
+    it detects.
+  */
+  int sparseKeypoints = 300;
 };
 
 //! True when \p a and \p b extract identical keypoints (every field equal).

@@ -88,7 +88,9 @@ std::string toString(DetectReason reason);
 struct MatchStats
 {
   std::size_t referenceKeypoints = 0; //!< keypoints of the reference image
-  std::size_t keypoints = 0;          //!< keypoints of the current image
+  //! SiftOptions::downscale the current images are detected at: the options', or 1 after a sparse reference
+  double detectionScale = 0.0;
+  std::size_t keypoints = 0; //!< keypoints of the current image
   std::size_t rawMatches =
       0; //!< current keypoints with a candidate (full: a nearest neighbour; tracked: one in the window)
   std::size_t ratioMatches = 0;  //!< ... passing the ratio test (tracked: and the descriptor-distance gate)
@@ -281,8 +283,13 @@ public:
 
   //! Camera intrinsics used for normalization.
   const vpCameraParameters &cameraParameters() const;
-  //! Extraction settings in use.
+  //! Extraction settings given to the constructor (a reference must be made with these).
   const SiftOptions &siftOptions() const;
+  /*!
+    The settings the current images are detected with: siftOptions(), or with downscale 1 after a sparse
+    reference (SiftOptions::sparseKeypoints).
+  */
+  const SiftOptions &detectionOptions() const;
   //! Matching settings in use.
   const MatchOptions &matchOptions() const;
 

@@ -54,13 +54,13 @@ std::string toString(RobotKind kind);
 struct SceneSpec
 {
   std::string scene =
-      "katana"; //!< "katana", "free", "objects", "poster", "tabletop", "tabletop_b" (the shipped scenes) or an MJCF file
+      "katana"; //!< "katana", "free", "objects", "poster", "tabletop", "tabletop_b", "sparse" (the shipped scenes) or an MJCF file
   std::string texture;  //!< image replacing the target's texture (PNG, JPEG, ...), or empty
   std::string camera;   //!< servo camera name; empty: eye_in_hand, else free_camera, else the first
   RenderOptions render; //!< image size and quality
 };
 
-//! The MJCF file of a scene name: "katana", "free", "objects", "poster", "tabletop" and "tabletop_b" are the shipped scenes, anything else a path.
+//! The MJCF file of a scene name: "katana", "free", "objects", "poster", "tabletop", "tabletop_b" and "sparse" are the shipped scenes, anything else a path.
 std::string resolveScenePath(const std::string &scene);
 
 /*!
