@@ -9,8 +9,9 @@ namespace siftvs::live
 {
 
 // the file opened at once, so a bad path fails before the robot moves
-LiveLog::LiveLog(const std::string &path, const perception::GrabberObserver &observer, const FrameRate &rate)
-  : m_path(path), m_observer(observer), m_rate(rate), m_out(path)
+LiveLog::LiveLog(const std::string &path, const perception::GrabberObserver &observer, const FrameRate &rate,
+                 bool withTruth)
+  : m_path(path), m_observer(observer), m_rate(rate), m_out(path), m_withTruth(withTruth)
 {
   if (!m_out) {
     throw Exception(Exception::Code::IoError, "cannot write --log " + path);
@@ -27,7 +28,8 @@ void LiveLog::onStart(const control::LoopStart &start)
   for (const std::string &name : start.featureNames) {
     m_out << ",e_" << name;
   }
-  m_out << ",v_x,v_y,v_z,w_x,w_y,w_z,acquire_ms,extract_ms,match_ms,verify_ms,features_ms,control_ms,path,rate_hz\n";
+  m_out << ",v_x,v_y,v_z,w_x,w_y,w_z,acquire_ms,extract_ms,match_ms,verify_ms,features_ms,control_ms,path,rate_hz"
+        << (m_withTruth ? ",truth_x_mm,truth_y_mm,truth_z_mm,truth_deg\n" : "\n");
 }
 
 
@@ -54,7 +56,19 @@ void LiveLog::onIteration(const control::IterationRecord &r)
   }
   const control::StageTimes &t = r.times;
   m_out << ',' << t.render << ',' << t.extract << ',' << t.match << ',' << t.verify << ',' << t.features << ','
-        << t.control << ',' << r.observation.path << ',' << m_rate.rateHz() << '\n';
+        << t.control << ',' << r.observation.path << ',' << m_rate.rateHz();
+  if (m_withTruth) {
+    m_out << ',';
+    if (r.hasGroundTruth) {
+      const double deg =
+          180.0 / M_PI * std::sqrt(r.thetaU[0] * r.thetaU[0] + r.thetaU[1] * r.thetaU[1] + r.thetaU[2] * r.thetaU[2]);
+      m_out << 1e3 * r.translation[0] << ',' << 1e3 * r.translation[1] << ',' << 1e3 * r.translation[2] << ',' << deg;
+    }
+    else {
+      m_out << ",,";
+    }
+  }
+  m_out << '\n';
   m_out.flush(); // a closed window ends the program at once: every row so far is on disk
 }
 

@@ -144,7 +144,7 @@ int run(const LiveSettings &s)
   loop.addListener(rate);
   std::unique_ptr<LiveLog> log;
   if (!s.log.empty()) {
-    log = std::make_unique<LiveLog>(s.log, observer, rate);
+    log = std::make_unique<LiveLog>(s.log, observer, rate, s.robot != RobotKind::None && !s.simulate.empty());
     loop.addListener(*log);
   }
   if (s.robot != RobotKind::None && !s.simulate.empty()) {

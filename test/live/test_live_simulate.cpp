@@ -62,6 +62,13 @@ TEST_P(LiveSimulate, TheSimulatedRobotConvergesAndTheVideoHasEveryFrame)
 
   const auto rows = readCsv(d / "log.csv");
   ASSERT_GT(rows.size(), 10u);
+  // the simulator's truth, logged: the path starts at --start's 40, -30, 60 mm and ends at the goal
+  const double startMm = std::hypot(std::hypot(rows.front().at("truth_x_mm"), rows.front().at("truth_y_mm")),
+                                    rows.front().at("truth_z_mm"));
+  EXPECT_GT(startMm, 50.0);
+  EXPECT_LT(
+      std::hypot(std::hypot(rows.back().at("truth_x_mm"), rows.back().at("truth_y_mm")), rows.back().at("truth_z_mm")),
+      kConvergedMm);
   cv::VideoCapture video((d / "run.mp4").string());
   ASSERT_TRUE(video.isOpened());
   int frames = 0;
