@@ -150,6 +150,11 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
   if (config.dof != 4 && config.dof != 6) {
     throw Exception(Exception::Code::InvalidArgument, "the number of servoed axes (dof) must be 4 or 6");
   }
+  if (config.desiredDepth == 0.0) {
+    throw Exception(Exception::Code::NotInitialized,
+                    "ControllerConfig::desiredDepth is not set: give Z*, the target's depth along the optical axis "
+                    "at the reference pose, m");
+  }
   for (double value : {config.gain, config.desiredDepth, config.maxLinear, config.maxAngular}) {
     if (!detail::isPositiveFinite(value)) {
       throw Exception(Exception::Code::InvalidArgument,

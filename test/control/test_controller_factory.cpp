@@ -35,6 +35,14 @@ Exception::Code codeOf(F &&f, std::string *message = nullptr)
   return Exception::Code::IoError;
 }
 
+// a configuration with Z* given (makeController refuses one without)
+ControllerConfig withDesiredDepth()
+{
+  ControllerConfig config;
+  config.desiredDepth = 0.25;
+  return config;
+}
+
 // an image with gradients in every direction (the photometric controller refuses a blank one)
 std::shared_ptr<const vpImage<unsigned char>> texturedImage(unsigned int rows, unsigned int cols)
 {
@@ -82,7 +90,7 @@ TEST(Method, UnknownNamesAreRejected)
 
 TEST(ControllerFactory, BuildsTheRightController)
 {
-  ControllerConfig config;
+  ControllerConfig config = withDesiredDepth();
   config.method = Method::parse("decoupled:one-to-one");
   config.dof = 6;
   config.gain = 3.0;
@@ -113,7 +121,7 @@ TEST(ControllerFactory, BuildsTheRightController)
 
 TEST(ControllerFactory, PhotometricTakesViSPsGainAndNeedsTheReferenceImage)
 {
-  ControllerConfig config;
+  ControllerConfig config = withDesiredDepth();
   config.gain = 3.0;
   config.robust = true;
   const ControllerConfig photometric = configFor(Method::parse("photometric"), config);
@@ -149,13 +157,13 @@ TEST(ControllerFactory, RunsTheCallersServo)
 
 TEST(ControllerFactory, RejectsUnsupportedCombinations)
 {
-  ControllerConfig config;
+  ControllerConfig config = withDesiredDepth();
   config.method = Method{FeatureScheme::Points, true};
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config.method = Method::parse("moments");
   config.featureGains = {1, 1, 1, 1};
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
-  config = ControllerConfig{};
+  config = withDesiredDepth();
   config.dof = 5;
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config.dof = 4;
@@ -167,13 +175,25 @@ TEST(ControllerFactory, RejectsUnsupportedCombinations)
   config.desiredDepth = 0.3;
   config.featureGains = {1, 1}; // 4DOF has four rows
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
-  config = ControllerConfig{};
+  config = withDesiredDepth();
   config.method = Method::parse("points");
   EXPECT_NE(makeController(config), nullptr) << "the default depth feature is no request";
   config.depthFeature = ScaleMode::Mean; // point IBVS has no f_z
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config.method = Method::parse("decoupled:full");
   EXPECT_NE(makeController(config), nullptr);
+}
+
+// no silent default: a configuration without Z* is refused, naming the field, for every method
+TEST(ControllerFactory, AConfigurationWithoutZStarIsRefused)
+{
+  for (const Method &method : Method::all()) {
+    ControllerConfig config;
+    config.method = method;
+    std::string message;
+    EXPECT_EQ(codeOf([&] { makeController(config); }, &message), Exception::Code::NotInitialized) << method.name();
+    EXPECT_NE(message.find("ControllerConfig::desiredDepth"), std::string::npos) << message;
+  }
 }
 
 TEST(ControllerFactory, DepthFeatureNamesRoundTrip)
@@ -198,7 +218,7 @@ namespace
 // makeController() refuses for them, and the SIFT-moment schemes keep everything
 TEST(ControllerFactory, ConfigForGivesEachMethodWhatItTakes)
 {
-  ControllerConfig config;
+  ControllerConfig config = withDesiredDepth();
   config.dof = 6;
   config.featureGains = {1, 1, 0.5, 1, 1, 1};
   config.depth = DepthMode::ScalePlane;

@@ -80,6 +80,7 @@ TEST(Controllers, TooFewCorrespondencesThrowForEveryMethod)
     }
     ControllerConfig config;
     config.method = method;
+    config.desiredDepth = kZstar;
     const auto controller = makeController(config);
     EXPECT_THROW(controller->computeControlLaw(c), Exception) << method.name();
   }
@@ -97,6 +98,7 @@ TEST(Controllers, ANonFiniteCorrespondenceThrowsForEveryMethod)
     }
     ControllerConfig config;
     config.method = method;
+    config.desiredDepth = kZstar;
     const auto controller = makeController(config);
     EXPECT_THROW(controller->computeControlLaw(c), vpException) << method.name();
   }

@@ -95,7 +95,9 @@ struct ControllerConfig
   Method method;                             //!< features and controller
   int dof = 4;                               //!< 4: (v_x, v_y, v_z, omega_z); 6: all axes
   double gain = MomentServo::kDefaultLambda; //!< \f$ \lambda \f$, 1/s (7.5: 0.3 per 40 ms period)
-  double desiredDepth = 0.25;                //!< Z*: depth of the target at the desired pose along the optical axis, m
+  //! Z*: depth of the target at the desired pose along the optical axis, m. No default: makeController() refuses
+  //! a configuration without it (a guessed Z* would servo, at the wrong speed, without a word).
+  double desiredDepth = 0.0;
   double maxLinear = MomentServo::kDefaultMaxLinearSpeed;   //!< twist limit, m/s (0.2)
   double maxAngular = MomentServo::kDefaultMaxAngularSpeed; //!< twist limit, rad/s (1.0)
   std::vector<double> featureGains;             //!< relative gain per feature row (SIFT-moment schemes); empty: all 1
@@ -130,9 +132,9 @@ ControllerConfig configFor(const Method &method, ControllerConfig config);
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
   depth mode other than Z*, robust means or a depth feature other than the default on a ViSP baseline
-  (a configuration that configFor() would change); NotInitialized for photometric without
-  ControllerConfig::referenceImage, InvalidArgument for a reference image too small (see
-  docs/photometric.md).
+  (a configuration that configFor() would change); NotInitialized for a desiredDepth not set, and for
+  photometric without ControllerConfig::referenceImage or ControllerConfig::camera; InvalidArgument for a
+  reference image too small (see docs/photometric.md).
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
 
