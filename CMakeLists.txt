@@ -19,6 +19,7 @@ option(SIFTVS_BUILD_TESTS      "Build the GoogleTest suite (ctest)"             
 option(SIFTVS_BUILD_BENCHMARKS "Build the Google Benchmark programs"                    ON)
 option(SIFTVS_BUILD_EXAMPLES   "Build the examples in-tree"                             ON)
 option(SIFTVS_BUILD_FUZZERS    "Build the libFuzzer targets (clang; the fuzz preset)"    OFF)
+option(SIFTVS_BUILD_PYTHON     "Build the Python module (pybind11; needs the apps and the simulator)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -48,6 +49,9 @@ if(SIFTVS_BUILD_SIM AND SIFTVS_BUILD_PERCEPTION)
 endif()
 if(SIFTVS_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(SIFTVS_BUILD_PYTHON AND SIFTVS_BUILD_APPS AND SIFTVS_BUILD_SIM AND SIFTVS_BUILD_PERCEPTION)
+  add_subdirectory(python) # before the tests: they find Python 3 after the module has chosen Debian's
 endif()
 if(SIFTVS_BUILD_TESTS)
   enable_testing() # before the examples, whose runs are tests too

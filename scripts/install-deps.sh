@@ -12,6 +12,7 @@ packages=(
   clang-format-16 doxygen
   clang-16 libfuzzer-16-dev libclang-rt-16-dev libomp-16-dev
   python3 python3-matplotlib ffmpeg
+  python3-dev pybind11-dev python3-numpy python3-pytest
   xvfb xauth
 )
 

@@ -99,6 +99,24 @@ std::map<std::string, Enum> nameMap()
   return map;
 }
 
+//! The names of Exception::Code, as the Python module's siftvs.Error.kind gives them.
+template <>
+struct EnumNames<Exception::Code>
+{
+  using E = Exception::Code;                        //!< the enum named
+  static constexpr const char *what = "error kind"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 9> table = {{{E::TooFewCorrespondences, "too few correspondences"},
+                                                        {E::DegeneratePointSet, "degenerate point set"},
+                                                        {E::InvalidValue, "invalid value"},
+                                                        {E::InvalidArgument, "invalid argument"},
+                                                        {E::NotInitialized, "not initialized"},
+                                                        {E::IoError, "io error"},
+                                                        {E::ModelError, "model error"},
+                                                        {E::RenderError, "render error"},
+                                                        {E::EndOfInput, "end of input"}}};
+};
+
 } // namespace siftvs
 
 #endif

@@ -86,5 +86,13 @@ TEST(EnumNames, FeatureTablesAreTheProgramsNames)
   EXPECT_EQ(namesOf<DepthMode>(), (std::vector<std::string>{"desired", "scale", "plane", "user"}));
 }
 
+// the error kinds the Python module gives siftvs.Error: one per Exception::Code, the last one included
+TEST(EnumNames, EveryErrorKindHasItsName)
+{
+  expectDistinct<Exception::Code>();
+  EXPECT_EQ(EnumNames<Exception::Code>::table.size(), static_cast<std::size_t>(Exception::Code::EndOfInput) + 1);
+  EXPECT_EQ(nameOf(Exception::Code::TooFewCorrespondences), "too few correspondences");
+}
+
 } // namespace
 } // namespace siftvs

@@ -3,7 +3,7 @@
 file(GLOB_RECURSE files LIST_DIRECTORIES false
   "${SOURCE_DIR}/include/*.h" "${SOURCE_DIR}/src/*.h" "${SOURCE_DIR}/src/*.cpp"
   "${SOURCE_DIR}/apps/*.h" "${SOURCE_DIR}/apps/*.cpp" "${SOURCE_DIR}/test/*.h" "${SOURCE_DIR}/test/*.cpp"
-  "${SOURCE_DIR}/examples/*.h" "${SOURCE_DIR}/examples/*.cpp")
+  "${SOURCE_DIR}/examples/*.h" "${SOURCE_DIR}/examples/*.cpp" "${SOURCE_DIR}/python/*.h" "${SOURCE_DIR}/python/*.cpp")
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run -Werror --style=file ${files}
   WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)

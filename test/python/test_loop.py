@@ -1,0 +1,110 @@
+"""siftvs.ServoLoop from Python: the simulator's camera and robot, and a camera and an arm written in
+Python, close the loop to within the paper's 0.5 mm; a listener sees every iteration; a Python observer's
+or robot's failure stops the loop in the library's words."""
+import numpy as np
+import pytest
+
+import siftvs
+
+
+class Arm(siftvs.Robot):
+    """A free-flying camera in Python: each twist integrated for one period."""
+
+    def __init__(self, wMc):
+        super().__init__()
+        self.wMc, self.twists, self.stopped = wMc, 0, 0
+
+    def apply_twist(self, twist, period):
+        self.twists += 1
+        self.wMc = siftvs.integrate_twist(self.wMc, twist, period)
+
+    def pose(self):
+        return self.wMc
+
+    def move_to(self, wMc):
+        self.wMc = wMc
+
+    def stop(self):
+        self.stopped += 1
+
+
+class Camera(siftvs.Observer):
+    """The view from the arm's pose, rendered by the simulator and matched in Python's own matcher."""
+
+    def __init__(self, sim, arm):
+        super().__init__()
+        self.sim, self.arm = sim, arm
+        self.matcher = siftvs.SiftMatcher(sim.camera)
+        self.matcher.set_reference(sim.reference_image)
+
+    def observe(self):
+        return self.matcher.match(self.sim.render(self.arm.wMc))
+
+
+def millimetres_from_goal(sim, wMc):
+    return 1e3 * np.linalg.norm((np.linalg.inv(sim.reference_pose) @ wMc)[:3, 3])
+
+
+def test_a_python_camera_and_arm_converge(sim, start_pose):
+    arm = Arm(start_pose)
+    controller = siftvs.make_controller("decoupled:full", dof=6, desired_depth=sim.desired_depth)
+    loop = siftvs.ServoLoop(Camera(sim, arm), controller, arm, max_iterations=200)
+    records = []
+    loop.add_listener(records.append)
+    outcome = loop.run()
+    assert outcome.settled, outcome
+    assert millimetres_from_goal(sim, arm.wMc) < 0.5
+    assert len(records) == outcome.iterations == arm.twists
+    assert records[0]["commanded"] and records[0]["twist"].shape == (6,)
+    assert np.linalg.norm(records[-1]["twist"]) < np.linalg.norm(records[0]["twist"])
+    assert arm.stopped >= 1, "whatever ends a run, the robot is stopped"
+
+
+def test_the_simulators_camera_and_robot_converge(sim):
+    start = sim.look_at_starts(1, seed=1)[0]
+    sim.move_to_start(start)
+    controller = sim.make_controller("decoupled:full", dof=6)
+    loop = siftvs.ServoLoop(sim.observer, controller, sim.robot, max_iterations=200)
+    truths = []
+    loop.set_ground_truth(sim.ground_truth)
+    loop.add_listener(lambda r: truths.append(r["truth_translation"]))
+    outcome = loop.run()
+    assert outcome.settled, outcome
+    assert 1e3 * np.linalg.norm(sim.ground_truth()[:3, 3]) < 0.5
+    assert np.linalg.norm(truths[0]) > 0.1, "the first record is at the start, metres away"
+
+
+class Blind(siftvs.Observer):
+    def observe(self):
+        err = siftvs.Error("the target left the view")
+        err.kind = "too few correspondences"
+        raise err
+
+
+class Broken(siftvs.Observer):
+    def observe(self):
+        raise ValueError("the camera cable came loose")
+
+
+@pytest.mark.parametrize("observer, reason, words", [(Blind(), "too few matches", "the target left the view"),
+                                                      (Broken(), "perception error", "cable came loose")])
+def test_an_observers_failure_stops_the_loop(sim, start_pose, observer, reason, words):
+    arm = Arm(start_pose)
+    controller = siftvs.make_controller("decoupled:full", dof=6, desired_depth=sim.desired_depth)
+    outcome = siftvs.ServoLoop(observer, controller, arm).run()
+    assert outcome.reason == reason
+    assert words in outcome.message
+    assert arm.twists == 0 and arm.stopped >= 1
+
+
+class Jammed(Arm):
+    def apply_twist(self, twist, period):
+        return "joint 3 jammed"
+
+
+def test_a_robots_refusal_stops_the_loop(sim, start_pose):
+    arm = Jammed(start_pose)
+    controller = siftvs.make_controller("decoupled:full", dof=6, desired_depth=sim.desired_depth)
+    outcome = siftvs.ServoLoop(Camera(sim, arm), controller, arm).run()
+    assert outcome.reason == "robot limit"
+    assert "joint 3 jammed" in outcome.message
