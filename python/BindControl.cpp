@@ -322,14 +322,42 @@ A camera for ServoLoop. Subclass it: observe(self) returns (current, desired), t
 correspondences between the current view and the reference; raise siftvs.Error with kind 'too few
 correspondences' when the view gives too few (the loop then stops the robot as 'too few matches').
 observe_image(self), for the photometric method, returns the current H x W uint8 grey image.)doc")
-      .def(py::init<>());
+      .def(py::init<>())
+      .def(
+          "observe",
+          [](Observer &o) {
+            Correspondences c;
+            {
+              py::gil_scoped_release released; // a C++ observer renders and matches; a Python one takes it back
+              o.observe(c);
+            }
+            return toArrays(c);
+          },
+          "This view's correspondences: (current, desired), two N x 4 arrays.");
 
   py::class_<Robot, PyRobot>(m, "Robot", R"doc(
 An arm carrying the camera, for ServoLoop. Subclass it: apply_twist(self, twist, period) moves the camera
 with the twist (v_x, v_y, v_z, w_x, w_y, w_z; current camera frame; m/s, rad/s) for period s and returns
 None, or a message when it stopped; pose(self) returns wMc, 4 x 4 (m); move_to(self, wMc) puts it there
 (None or a message); stop(self), optional, holds it still.)doc")
-      .def(py::init<>());
+      .def(py::init<>())
+      .def(
+          "apply_twist",
+          [](Robot &r, const py::array &twist, double period) -> py::object {
+            const RobotStatus status = r.applyTwist(toTwist(twist, "twist"), period);
+            return status.ok() ? py::object(py::none()) : py::object(py::str(status.message));
+          },
+          py::arg("twist"), py::arg("period"), "Moves the camera; None, or why the robot stopped.")
+      .def(
+          "pose", [](const Robot &r) { return fromPose(r.pose()); }, "wMc, 4 x 4, m.")
+      .def(
+          "move_to",
+          [](Robot &r, const py::array &wMc) -> py::object {
+            const RobotStatus status = r.moveTo(toPose(wMc, "wMc"));
+            return status.ok() ? py::object(py::none()) : py::object(py::str(status.message));
+          },
+          py::arg("wMc"), "Puts the camera at wMc; None, or why it cannot.")
+      .def("stop", &Robot::stop, "Holds the robot still.");
 
   py::class_<control::LoopOutcome>(m, "LoopOutcome", "Why a run ended: reason, iterations, message.")
       .def_property_readonly("reason", [](const control::LoopOutcome &o) { return control::toString(o.reason); })

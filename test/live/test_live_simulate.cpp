@@ -2,7 +2,8 @@
 // camera, --robot camera-sim (vpSimulatorCamera) and viper850-sim (vpSimulatorViper850) servo to the goal
 // from --start, within the paper's 0.5 mm (the program reports the simulator's truth); --record writes one
 // video frame per logged frame; the reference taken from the input (--capture-reference --after N) and the
-// camera read from ViSP's calibration XML (--intrinsics) work as their flags say.
+// camera read from ViSP's calibration XML (--intrinsics) work as their flags say; the iteration limit and an
+// interrupt end a run with their own exit statuses.
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -79,6 +80,26 @@ TEST_P(LiveSimulate, TheSimulatedRobotConvergesAndTheVideoHasEveryFrame)
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, LiveSimulate, ::testing::Values("camera-sim", "viper850-sim"));
+
+// the ends that are not failures have their own words and exit statuses (ExitStatus.h): the iteration limit 4,
+// an interrupt 130 (the robot stopped first)
+TEST(LiveEnds, TheIterationLimitAndAnInterruptHaveTheirOwnStatus)
+{
+  siftvs::test::TemporaryDirectory dir("live_ends");
+  const std::filesystem::path d = dir.path();
+  const std::string simulated =
+      "--simulate '" + writeTexture(d).string() + "' --robot camera-sim --start \"40 -30 60 10 -8 50\" --headless";
+  ASSERT_EQ(runLive(simulated + " --max-iterations 3", d / "limit.txt"), 4) << readText(d / "limit.txt");
+  EXPECT_NE(readText(d / "limit.txt").find("the iteration limit: 3 iterations without settling"), std::string::npos)
+      << readText(d / "limit.txt");
+  // a slow servo (lambda 0.05 /s, real-time periods) interrupted by SIGINT after 2 s, as Ctrl-C does
+  ASSERT_EQ(runLive(simulated + " --gain 0.05", d / "interrupt.txt", "timeout --preserve-status -s INT 2 "), 130)
+      << readText(d / "interrupt.txt");
+  EXPECT_NE(readText(d / "interrupt.txt").find("interrupted after"), std::string::npos)
+      << readText(d / "interrupt.txt");
+  EXPECT_NE(readText(d / "interrupt.txt").find("the robot was stopped"), std::string::npos)
+      << readText(d / "interrupt.txt");
+}
 
 TEST(LiveInput, TakesTheReferenceFromTheInputAndTheCameraFromACalibrationFile)
 {

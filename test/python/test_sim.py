@@ -39,3 +39,13 @@ def test_the_perturbation_is_the_benchmarks_and_changes_the_texture():
     assert a.shape == texture.shape and a.dtype == np.uint8
     assert np.array_equal(a, siftvs.sim.perturb_texture(texture, "vitvs", seed=7))
     assert not np.array_equal(a, texture)
+
+
+def test_the_katana_is_a_robot_too():
+    katana = siftvs.sim.Simulation("katana", width=160, height=120)
+    pose = katana.robot.pose()
+    assert pose.shape == (4, 4)
+    assert np.allclose(pose, katana.reference_pose, atol=1e-6), "it starts at the reference pose"
+    katana.move_to_start(np.array([10.0, 0.0, 20.0, 0.0, 0.0, 15.0]))  # 4DOF: x, z and the roll
+    moved = np.linalg.inv(katana.reference_pose) @ katana.robot.pose()
+    assert 1e3 * np.linalg.norm(moved[:3, 3]) > 15.0
