@@ -21,6 +21,16 @@ constexpr double kMarkedFraction =
     0.95; // matches with a green marker pixel within 1 px (the centroid's drawing covers a few)
 constexpr double kSamePixels = 1.0; // the window's pixels and the headless drawing's: all the same
 
+// \p text with every ' written as '\'' (for sh -c '...')
+std::string quotedForShell(const std::string &text)
+{
+  std::string out;
+  for (const char c : text) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return out;
+}
+
 // a pure green pixel of the drawing (vpColor::green) within one pixel of (row, col)
 bool greenNear(const cv::Mat &bgr, double row, double col)
 {
@@ -51,9 +61,14 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
 
   const std::string arguments = "--video '" + (d / "frame%03d.png").string() + "' --reference '" +
                                 (d / "reference.png").string() + "' " + intrinsicsArguments() + " --robot none";
-  ASSERT_EQ(runLive(arguments + " --screenshot '" + (d / "window.png").string() + "'", d / "window.txt",
-                    "xvfb-run -a -s '-screen 0 1280x1024x24' "),
-            3) // the one-frame video's end
+  // the program's own status, written from inside the X session: xvfb-run's may be its cleanup's (exit 5
+  // when it cannot remove its temporary directory, seen under load on CI)
+  const std::string script = "'" SIFTVS_LIVE_PROGRAM "' " + arguments + " --screenshot '" +
+                             (d / "window.png").string() + "' > '" + (d / "window.txt").string() +
+                             "' 2>&1; echo $? > '" + (d / "window_status.txt").string() + "'";
+  std::system(
+      ("xvfb-run -a -s '-screen 0 1280x1024x24' sh -c '" + quotedForShell(script) + "' > /dev/null 2>&1").c_str());
+  ASSERT_EQ(readText(d / "window_status.txt"), "3\n") // the one-frame video's end
       << readText(d / "window.txt");
   ASSERT_EQ(runLive(arguments + " --headless --screenshot '" + (d / "drawn.png").string() + "'", d / "drawn.txt"), 3)
       << readText(d / "drawn.txt");
@@ -87,16 +102,6 @@ TEST(LiveDisplay, TheWindowShowsAMarkerAtEveryMatch)
   RecordProperty("same_pixels",
                  std::to_string(cv::countNonZero(same == 255)) + " of " + std::to_string(window.rows * window.cols));
   EXPECT_GE(cv::countNonZero(same == 255), static_cast<int>(kSamePixels * window.rows * window.cols));
-}
-
-// \p text with every ' written as '\'' (for sh -c '...')
-std::string quotedForShell(const std::string &text)
-{
-  std::string out;
-  for (const char c : text) {
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return out;
 }
 
 TEST(LiveDisplay, LosingTheWindowStopsTheRobotAndSaysSo)
