@@ -1,5 +1,6 @@
 // Controllers, the Observer and Robot interfaces (subclassable in Python: a user's camera and arm), the
 // library's ServoLoop with listeners, and MomentServo; twists as numpy 6-vectors.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -422,6 +423,9 @@ robot takes it back for its own calls) and returns a LoopOutcome.)doc")
   m.def(
       "integrate_twist",
       [](const py::array &wMc, const py::array &twist, double period) {
+        if (!(std::isfinite(period) && period >= 0.0)) {
+          throw Exception(Exception::Code::InvalidArgument, "integrate_twist: period must be a finite number >= 0 s");
+        }
         return fromPose(toPose(wMc, "wMc") * vpExponentialMap::direct(toTwist(twist, "twist"), period));
       },
       py::arg("wMc"), py::arg("twist"), py::arg("period"),

@@ -8,6 +8,7 @@ Both render the same frames and match them with the same defaults. Then the over
 returning fixed correspondences and a robot that does not move, in C++ (siftvs._FixedObserver,
 siftvs._StillRobot) and written in Python, 200 iterations each. Medians of REPEATS runs, in ms.
 Usage: bench_python_loop.py [REPEATS]   (PYTHONPATH: the module; prints a Markdown table)"""
+import os
 import statistics
 import sys
 import time
@@ -16,31 +17,8 @@ import numpy as np
 
 import siftvs
 
-
-class Arm(siftvs.Robot):
-    def __init__(self, wMc):
-        super().__init__()
-        self.wMc = wMc
-
-    def apply_twist(self, twist, period):
-        self.wMc = siftvs.integrate_twist(self.wMc, twist, period)
-
-    def pose(self):
-        return self.wMc
-
-    def move_to(self, wMc):
-        self.wMc = wMc
-
-
-class Camera(siftvs.Observer):
-    def __init__(self, sim, arm):
-        super().__init__()
-        self.sim, self.arm = sim, arm
-        self.matcher = siftvs.SiftMatcher(sim.camera)
-        self.matcher.set_reference(sim.reference_image)
-
-    def observe(self):
-        return self.matcher.match(self.sim.render(self.arm.wMc))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "python"))
+from python_camera_and_arm import Arm, Camera  # noqa: E402  (the example's camera and arm)
 
 
 class Stub(siftvs.Observer):

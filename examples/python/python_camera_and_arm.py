@@ -37,11 +37,16 @@ class Camera(siftvs.Observer):
         return self.matcher.match(self.sim.render(self.arm.wMc))
 
 
-sim = siftvs.sim.Simulation("poster")
-arm = Arm(sim.pose_of(np.array([30.0, -20.0, 30.0, 8.0, -8.0, 30.0])))   # mm, deg from the goal
-camera = Camera(sim, arm)
-controller = siftvs.make_controller("decoupled:full", dof=6, desired_depth=sim.desired_depth)
-outcome = siftvs.ServoLoop(camera, controller, arm, max_iterations=200).run()
-goal_M_camera = np.linalg.inv(sim.reference_pose) @ arm.wMc
-print(f"{outcome.reason} after {outcome.iterations} iterations, "
-      f"{1e3 * np.linalg.norm(goal_M_camera[:3, 3]):.3f} mm from the goal")
+def main():
+    sim = siftvs.sim.Simulation("poster")
+    arm = Arm(sim.pose_of(np.array([30.0, -20.0, 30.0, 8.0, -8.0, 30.0])))   # mm, deg from the goal
+    camera = Camera(sim, arm)
+    controller = siftvs.make_controller("decoupled:full", dof=6, desired_depth=sim.desired_depth)
+    outcome = siftvs.ServoLoop(camera, controller, arm, max_iterations=200).run()
+    goal_M_camera = np.linalg.inv(sim.reference_pose) @ arm.wMc
+    print(f"{outcome.reason} after {outcome.iterations} iterations, "
+          f"{1e3 * np.linalg.norm(goal_M_camera[:3, 3]):.3f} mm from the goal")
+
+
+if __name__ == "__main__":  # Arm and Camera are imported by test/python and scripts/bench_python_loop.py
+    main()

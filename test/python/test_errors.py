@@ -68,6 +68,7 @@ def test_correspondences_of_the_wrong_shape_or_values(sim):
     bad[2, 0] = np.nan
     assert kind_of(lambda: controller.compute(bad, good))[0] == "invalid value"
     assert kind_of(lambda: siftvs.integrate_twist(np.eye(4), np.zeros(5), 0.04))[0] == "invalid argument"
+    assert kind_of(lambda: siftvs.integrate_twist(np.eye(4), np.zeros(6), float("nan")))[0] == "invalid argument"
 
 
 def test_every_kind_has_a_name():

@@ -1,44 +1,34 @@
 """siftvs.ServoLoop from Python: the simulator's camera and robot, and a camera and an arm written in
 Python, close the loop to within the paper's 0.5 mm; a listener sees every iteration; a Python observer's
 or robot's failure stops the loop in the library's words."""
+import os
+import sys
+
 import numpy as np
 import pytest
 
 import siftvs
 
+sys.path.insert(0, os.path.join(os.environ["SIFTVS_SOURCE_DIR"], "examples", "python"))
+import python_camera_and_arm as example  # noqa: E402  (the camera and arm a user writes)
 
-class Arm(siftvs.Robot):
-    """A free-flying camera in Python: each twist integrated for one period."""
+
+class Arm(example.Arm):
+    """The example's arm, counting what the loop asks of it."""
 
     def __init__(self, wMc):
-        super().__init__()
-        self.wMc, self.twists, self.stopped = wMc, 0, 0
+        super().__init__(wMc)
+        self.twists, self.stopped = 0, 0
 
     def apply_twist(self, twist, period):
         self.twists += 1
-        self.wMc = siftvs.integrate_twist(self.wMc, twist, period)
-
-    def pose(self):
-        return self.wMc
-
-    def move_to(self, wMc):
-        self.wMc = wMc
+        return super().apply_twist(twist, period)
 
     def stop(self):
         self.stopped += 1
 
 
-class Camera(siftvs.Observer):
-    """The view from the arm's pose, rendered by the simulator and matched in Python's own matcher."""
-
-    def __init__(self, sim, arm):
-        super().__init__()
-        self.sim, self.arm = sim, arm
-        self.matcher = siftvs.SiftMatcher(sim.camera)
-        self.matcher.set_reference(sim.reference_image)
-
-    def observe(self):
-        return self.matcher.match(self.sim.render(self.arm.wMc))
+Camera = example.Camera
 
 
 def millimetres_from_goal(sim, wMc):

@@ -1,6 +1,7 @@
 """siftvs.SiftMatcher and the controllers from Python: the same correspondences and twist as the C++ calls,
 bit for bit; the image read in place; the GIL released while SIFT runs."""
 import os
+import re
 import subprocess
 import threading
 import time
@@ -62,29 +63,50 @@ def test_the_image_is_read_in_place():
     assert siftvs._image_view_address(image) == image.ctypes.data
 
 
+def share_of_a_spinning_thread(call, repeats=5):
+    """While call() runs, how much a pure-Python thread advances, against its speed when left alone
+    (median over repeats): near 1 when call releases the GIL, near 0 when it holds it."""
+    count, stop = [0], [False]
+
+    def spin():
+        while not stop[0]:
+            count[0] += 1
+
+    spinner = threading.Thread(target=spin)
+    spinner.start()
+    try:
+        time.sleep(0.05)
+        c0, t0 = count[0], time.perf_counter()
+        time.sleep(0.1)
+        rate = (count[0] - c0) / (time.perf_counter() - t0)
+        shares = []
+        for _ in range(repeats):
+            c0, t0 = count[0], time.perf_counter()
+            call()
+            t1, c1 = time.perf_counter(), count[0]
+            shares.append((c1 - c0) / (rate * (t1 - t0)))
+    finally:
+        stop[0] = True
+        spinner.join()
+    shares.sort()
+    return shares[len(shares) // 2]
+
+
 def test_match_releases_the_gil(sim, start_pose):
-    """Two threads matching at once overlap in time: with the GIL held they would take turns."""
-    images = [sim.render(start_pose), sim.render(sim.pose_of(np.array([-20.0, 10.0, 20.0, -5.0, 4.0, -20.0])))]
-    matchers = []
-    for _ in images:
-        m = siftvs.SiftMatcher(sim.camera, follow=False)
-        m.set_reference(sim.reference_image)
-        matchers.append(m)
-    spans = [None, None]
+    """A Python thread keeps running while match() detects and matches; it stops while a call that holds
+    the GIL (a regular expression backtracking) runs, which shows the measure can tell the two apart."""
+    image = sim.render(start_pose)
+    matcher = siftvs.SiftMatcher(sim.camera, follow=False)
+    matcher.set_reference(sim.reference_image)
 
-    def work(k):
-        begin = time.perf_counter()
-        for _ in range(3):
-            matchers[k].reset_tracking()
-            matchers[k].match(images[k])
-        spans[k] = (begin, time.perf_counter())
+    def detect_and_match():
+        matcher.reset_tracking()
+        matcher.match(image)
 
-    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert max(s[0] for s in spans) < min(s[1] for s in spans), spans
+    held = share_of_a_spinning_thread(lambda: re.match(r"(a+)+b", "a" * 22))
+    released = share_of_a_spinning_thread(detect_and_match)
+    assert held < 0.2, held
+    assert released > 0.3, released
 
 
 def test_stats_say_what_the_match_did(sim, start_pose):
