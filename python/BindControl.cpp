@@ -234,7 +234,9 @@ struct LoopHolder
 // Method names -> a controller, with Z* and the options a user sets first
 std::unique_ptr<TwistController> makeController(const std::string &method, int dof, double desiredDepth,
                                                 std::optional<double> gain, bool robust,
-                                                const std::optional<std::string> &depthFeature)
+                                                const std::optional<std::string> &depthFeature,
+                                                const std::optional<std::string> &finalStage,
+                                                std::optional<double> finalStageError)
 {
   control::ControllerConfig config;
   config.method = control::Method::parse(method);
@@ -243,6 +245,12 @@ std::unique_ptr<TwistController> makeController(const std::string &method, int d
   config.robust = robust;
   if (depthFeature) {
     config.depthFeature = parseName<ScaleMode>(*depthFeature);
+  }
+  if (finalStage) {
+    config.finalStage = parseName<control::FinalStage>(*finalStage);
+  }
+  if (finalStageError) {
+    config.finalStageError = *finalStageError;
   }
   config = control::configFor(config.method, config);
   if (gain) {
@@ -295,11 +303,13 @@ twist (v_x, v_y, v_z, w_x, w_y, w_z) in the current camera frame, m/s and rad/s.
 
   m.def("make_controller", &makeController, py::arg("method"), py::kw_only(), py::arg("dof"), py::arg("desired_depth"),
         py::arg("gain") = py::none(), py::arg("robust") = false, py::arg("depth_feature") = py::none(),
-        R"doc(
+        py::arg("final_stage") = py::none(), py::arg("final_stage_error") = py::none(), R"doc(
 The controller of a method (one of siftvs.METHODS: 'decoupled:full', 'decoupled:one-to-one', 'coupled:full',
 'coupled:one-to-one', 'points', 'moments'), dof 4 (v_x, v_y, v_z, w_z) or 6, desired_depth Z* in m (the
 target's depth at the reference pose); gain lambda in 1/s (default: the method's); robust: trimmed means;
-depth_feature 'spread' (default), 'scale' or 'log-scale'. The ViSP baselines take ViSP's settings.)doc");
+depth_feature 'spread' (default), 'scale' or 'log-scale'; final_stage 'none' (default) or 'points' (point
+IBVS once the correspondences' median distance to their desired positions, normalized image coordinates, is
+below final_stage_error, default 0.01). The ViSP baselines take ViSP's settings.)doc");
 
   py::class_<MomentServo>(m, "MomentServo", R"doc(
 The paper's features and control law in one object (C++ siftvs::MomentServo): scheme 'decoupled' or

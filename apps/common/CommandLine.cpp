@@ -36,6 +36,14 @@ void addControllerOptions(CLI::App &app, control::ControllerConfig &config)
                  "SIFT-moment schemes' depth feature: spread (the default: log rms distance of the keypoints to their "
                  "centroid), scale (the paper's mean SIFT scale) or log-scale (mean log scale)")
       ->transform(choices<ScaleMode>());
+  app.add_option("--final-stage", config.finalStage,
+                 "SIFT-moment schemes near the goal: none (the paper's method) or points (point IBVS over every "
+                 "correspondence once their median distance to the desired positions is below --final-stage-error)")
+      ->transform(choices<control::FinalStage>());
+  app.add_option("--final-stage-error", config.finalStageError,
+                 "the hand-over distance of --final-stage points, normalized image coordinates (0.01: 5 px at "
+                 "f = 500 px)")
+      ->check(above(0.0));
   app.add_option("--dof", config.dof, "4 (vx, vy, vz, wz) or 6")->required()->check(oneOf({4, 6}));
   app.add_option("--gain", config.gain, "lambda in 1/s (default 7.5: 0.3 per 40 ms period; photometric runs ViSP's 30)")
       ->check(above(0.0));

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <siftvs/EnumNames.h>
+#include <siftvs/control/ControllerFactory.h>
 #include <siftvs/perception/Options.h>
 
 namespace siftvs::live
@@ -57,14 +58,15 @@ struct LiveSettings
   int after = -1;                //!< --after: capture after this many frames (< 0: on key r)
 
   // the servo
-  std::string method = "decoupled:full"; //!< --method
-  int dof = 6;                           //!< --dof
-  double gain = 0.0;                     //!< --gain, 1/s (0: the method's default)
-  double desiredDepth = 0.0;             //!< --desired-depth: Z* of the target at the reference pose, m (0: not given)
-  RobotKind robot = RobotKind::None;     //!< --robot
-  std::string start = "0 0 0 0 0 0";     //!< --start: a simulated robot's start from the goal, mm and deg
-  int maxIterations = 0;                 //!< --max-iterations (0: until the input ends; 1000 with --simulate)
-  double period = 0.04;                  //!< --period, s
+  std::string method = "decoupled:full";                      //!< --method
+  int dof = 6;                                                //!< --dof
+  double gain = 0.0;                                          //!< --gain, 1/s (0: the method's default)
+  control::FinalStage finalStage = control::FinalStage::None; //!< --final-stage (SIFT-moment schemes)
+  double desiredDepth = 0.0;         //!< --desired-depth: Z* of the target at the reference pose, m (0: not given)
+  RobotKind robot = RobotKind::None; //!< --robot
+  std::string start = "0 0 0 0 0 0"; //!< --start: a simulated robot's start from the goal, mm and deg
+  int maxIterations = 0;             //!< --max-iterations (0: until the input ends; 1000 with --simulate)
+  double period = 0.04;              //!< --period, s
 
   // the perception: --downscale, --max-features, --geometry, --no-refine, ... (the library's defaults)
   perception::SiftOptions sift;   //!< extraction settings

@@ -99,12 +99,13 @@ void requireSameSize(const vpImage<unsigned char> &reference, const vpImage<unsi
 }
 
 
-// the controller of --method, --dof, --gain, --desired-depth
+// the controller of --method, --dof, --gain, --final-stage, --desired-depth
 std::unique_ptr<siftvs::control::TwistController> controllerOf(const LiveSettings &s)
 {
   siftvs::control::ControllerConfig config;
   config.dof = s.dof;
   config.desiredDepth = s.desiredDepth;
+  config.finalStage = s.finalStage;
   if (s.gain > 0.0) {
     config.gain = s.gain;
   }

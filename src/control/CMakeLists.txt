@@ -10,6 +10,7 @@ siftvs_add_library(control SOURCES
   PhotometricController.cpp
   PlaneHomographyController.cpp
   PointIbvsController.cpp
+  PointStageController.cpp
   PoseTwist.cpp
   Robot.cpp
   RouteFollower.cpp

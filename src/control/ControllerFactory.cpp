@@ -10,6 +10,7 @@
 #include "MomentController.h"
 #include "PhotometricController.h"
 #include "PointIbvsController.h"
+#include "PointStageController.h"
 
 #include "Numeric.h"
 
@@ -47,6 +48,12 @@ std::unique_ptr<TwistController> makeMomentController(const ControllerConfig &co
       gains[k] = config.featureGains[k];
     }
     servo.setFeatureGains(gains); // throws for a wrong count
+  }
+  if (config.finalStage == FinalStage::Points) {
+    return std::make_unique<PointStageController>(
+        std::move(controller), config.finalStageError,
+        std::make_unique<PointIbvsController>(
+            BaselineSettings{config.dof, config.gain, config.desiredDepth, config.maxLinear, config.maxAngular}));
   }
   return controller;
 }
@@ -118,7 +125,8 @@ namespace
 template <typename Config>
 auto siftMomentSettings(Config &c)
 {
-  return std::tie(c.method.oneToOne, c.featureGains, c.depth, c.robust, c.depthFeature);
+  return std::tie(c.method.oneToOne, c.featureGains, c.depth, c.robust, c.depthFeature, c.finalStage,
+                  c.finalStageError);
 }
 
 bool isBaseline(FeatureScheme scheme)
@@ -155,10 +163,11 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
                     "ControllerConfig::desiredDepth is not set: give Z*, the target's depth along the optical axis "
                     "at the reference pose, m");
   }
-  for (double value : {config.gain, config.desiredDepth, config.maxLinear, config.maxAngular}) {
+  for (double value : {config.gain, config.desiredDepth, config.maxLinear, config.maxAngular, config.finalStageError}) {
     if (!detail::isPositiveFinite(value)) {
       throw Exception(Exception::Code::InvalidArgument,
-                      "the gain, the desired depth and the speed limits must be finite and > 0");
+                      "the gain, the desired depth, the speed limits and the final stage's threshold must be finite "
+                      "and > 0");
     }
   }
   if (config.depth == DepthMode::UserPlane) { // a configuration holds no plane to use
@@ -178,8 +187,9 @@ std::unique_ptr<TwistController> makeController(const ControllerConfig &config)
   const ControllerConfig accepted = configFor(config.method, config);
   if (siftMomentSettings(config) != siftMomentSettings(accepted)) {
     throw Exception(Exception::Code::InvalidArgument, "the one-to-one controller, feature gains, depth from scale, "
-                                                      "robust means and a depth feature other than the default apply "
-                                                      "to the SIFT-moment schemes (decoupled, coupled) only");
+                                                      "robust means, a depth feature and a final stage other than the "
+                                                      "default apply to the SIFT-moment schemes (decoupled, coupled) "
+                                                      "only");
   }
   const BaselineSettings settings{config.dof, config.gain, config.desiredDepth, config.maxLinear, config.maxAngular};
   if (config.method.scheme == FeatureScheme::Points) {

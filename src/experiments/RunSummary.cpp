@@ -76,6 +76,8 @@ nlohmann::json settingsJson(const SimulatedServoSpec &servo, const control::Cont
           {"depth", nameOf(controller.depth)},
           {"robust", controller.robust},
           {"depth_feature", nameOf(controller.depthFeature)},
+          {"final_stage", nameOf(controller.finalStage)},
+          {"final_stage_error", controller.finalStageError},
           {"max_linear_m_s", controller.maxLinear},
           {"max_angular_rad_s", controller.maxAngular},
           {"max_iterations", loop.maxIterations},

@@ -10,3 +10,4 @@ siftvs_add_gtest(test_plane_homography_controller SOURCES test_plane_homography_
 siftvs_add_gtest(test_essential_matrix_controller SOURCES test_essential_matrix_controller.cpp LIBS siftvs::control)
 siftvs_add_gtest(test_visp_robot SOURCES test_visp_robot.cpp LIBS siftvs::control)
 siftvs_add_gtest(test_photometric_controller SOURCES test_photometric_controller.cpp LIBS siftvs_control_internal)
+siftvs_add_gtest(test_point_stage_controller SOURCES test_point_stage_controller.cpp LIBS siftvs_control_internal siftvs::synthetic)

@@ -12,6 +12,7 @@
 #include "MomentController.h"
 #include "PhotometricController.h"
 #include "PointIbvsController.h"
+#include "PointStageController.h"
 
 namespace siftvs::control
 {
@@ -182,6 +183,31 @@ TEST(ControllerFactory, RejectsUnsupportedCombinations)
   EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument);
   config.method = Method::parse("decoupled:full");
   EXPECT_NE(makeController(config), nullptr);
+}
+
+// the final stage wraps the SIFT-moment schemes only; a baseline given one is refused, configFor() drops it
+TEST(ControllerFactory, AFinalStageWrapsTheMomentSchemesOnly)
+{
+  ControllerConfig config = withDesiredDepth();
+  config.dof = 6;
+  config.finalStage = FinalStage::Points;
+  for (const char *name : {"decoupled:full", "coupled:one-to-one"}) {
+    config.method = Method::parse(name);
+    EXPECT_NE(dynamic_cast<const PointStageController *>(makeController(config).get()), nullptr) << name;
+  }
+  config.method = Method::parse("points");
+  std::string message;
+  EXPECT_EQ(codeOf([&] { makeController(config); }, &message), Exception::Code::InvalidArgument);
+  EXPECT_NE(message.find("final stage"), std::string::npos) << message;
+  EXPECT_EQ(configFor(Method::parse("moments"), config).finalStage, FinalStage::None);
+  EXPECT_EQ(configFor(Method::parse("decoupled:full"), config).finalStage, FinalStage::Points);
+  config.method = Method::parse("decoupled:full");
+  for (double threshold : {0.0, -0.01, std::nan(""), HUGE_VAL}) {
+    config.finalStageError = threshold;
+    EXPECT_EQ(codeOf([&] { makeController(config); }), Exception::Code::InvalidArgument) << threshold;
+  }
+  EXPECT_EQ(parseName<FinalStage>("points"), FinalStage::Points);
+  EXPECT_EQ(nameOf(FinalStage::None), "none");
 }
 
 // no silent default: a configuration without Z* is refused, naming the field, for every method

@@ -57,6 +57,12 @@ def test_bad_options_and_names_are_refused(sim):
     assert kind_of(lambda: siftvs.make_controller("decoupled:full", dof=5, desired_depth=0.6))[0] == "invalid argument"
     assert kind_of(lambda: siftvs.make_controller("decoupled:full", dof=6, desired_depth=0.0))[0] == "not initialized"
     assert kind_of(lambda: siftvs.sim.Simulation("no_such_scene.xml"))[0] in ("io error", "model error")
+    # the final stage: a SIFT-moment scheme's, by its name table's names, and never a baseline's
+    assert siftvs.make_controller("decoupled:full", dof=6, desired_depth=0.6, final_stage="points").gain > 0
+    assert kind_of(lambda: siftvs.make_controller("decoupled:full", dof=6, desired_depth=0.6, final_stage="ibvs"))[
+        0] == "invalid argument"
+    assert kind_of(lambda: siftvs.make_controller("decoupled:full", dof=6, desired_depth=0.6, final_stage="points",
+                                                  final_stage_error=0.0))[0] == "invalid argument"
 
 
 def test_correspondences_of_the_wrong_shape_or_values(sim):

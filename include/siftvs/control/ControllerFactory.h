@@ -59,6 +59,42 @@ namespace siftvs::control
 {
 
 /*!
+  \brief What the SIFT-moment schemes hand over to near the goal (ControllerConfig::finalStage).
+
+  The six moment features see one combination of motions weakly: a shift across the image undone by a turn
+  (\f$ t_x \approx -Z^* r_y \f$, \f$ t_y \approx Z^* r_x \f$), which keeps the centroid still. Where the
+  correspondences are noisy (relief, appearance change), the pose at which the six features vanish lies up to a
+  millimetre or more along it; point IBVS over every correspondence, the least-squares fit of all of them, ends
+  nearer (docs/tabletop.md, "Precision").
+*/
+enum class FinalStage
+{
+  None,  //!< the moment features all the way (the paper's method)
+  Points //!< point IBVS over every correspondence once they are all near their desired positions
+};
+
+} // namespace siftvs::control
+
+//! The names of FinalStage.
+template <>
+struct siftvs::EnumNames<siftvs::control::FinalStage>
+{
+  using E = siftvs::control::FinalStage;             //!< the enum named
+  static constexpr const char *what = "final stage"; //!< for error messages
+  //! one name each
+  static constexpr std::array<EnumName<E>, 2> table = {{{E::None, "none"}, {E::Points, "points"}}};
+};
+
+namespace siftvs::control
+{
+
+/*!
+  \brief \f$ \epsilon \f$ of ControllerConfig::finalStageError: the median distance, in normalized image
+  coordinates, below which FinalStage::Points takes over (0.01: about 5 px at a 500 px focal length).
+*/
+constexpr double kDefaultFinalStageError = 0.01;
+
+/*!
   \brief A method as named on command lines: "decoupled:full", "decoupled:one-to-one",
   "coupled:full", "coupled:one-to-one", "points", "moments", "photometric" ("decoupled" and "coupled"
   alone mean ":full").
@@ -110,6 +146,16 @@ struct ControllerConfig
   */
   ScaleMode depthFeature = ScaleMode::Spread;
   /*!
+    SIFT-moment schemes: what takes over near the goal. FinalStage::Points: once the median distance of the
+    correspondences to their desired positions, \f$ \operatorname{med}_i \|\mathbf x_i - \mathbf x_i^*\| \f$
+    in normalized image coordinates, falls below finalStageError, point IBVS over all of them (depth Z*, the
+    current points' interaction matrices) drives the camera until the run ends. The default, FinalStage::None,
+    is the paper's method.
+  */
+  FinalStage finalStage = FinalStage::None;
+  //! the hand-over threshold of FinalStage::Points, normalized image coordinates (> 0)
+  double finalStageError = kDefaultFinalStageError;
+  /*!
     Photometric only: the reference image, grey, taken at the desired pose (the controller keeps a copy), and the
     camera's intrinsics at its resolution (pixels; no distortion).
   */
@@ -121,7 +167,7 @@ struct ControllerConfig
 /*!
   \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments,
   photometric) run as a ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one controller, feature gains, a
-  depth model other than Z*, robust means, the depth feature) go back to their defaults for them; the
+  depth model other than Z*, robust means, the depth feature, a final stage) go back to their defaults for them; the
   SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain, kPhotometricGain (set
   ControllerConfig::gain afterwards to tune it). The one place that says what each method takes.
 */
@@ -131,8 +177,8 @@ ControllerConfig configFor(const Method &method, ControllerConfig config);
   \brief The controller for a configuration.
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
-  depth mode other than Z*, robust means or a depth feature other than the default on a ViSP baseline
-  (a configuration that configFor() would change); NotInitialized for a desiredDepth not set, and for
+  depth mode other than Z*, robust means, a depth feature or a final stage other than the default on a ViSP
+  baseline (a configuration that configFor() would change), and a finalStageError that is not finite and > 0; NotInitialized for a desiredDepth not set, and for
   photometric without ControllerConfig::referenceImage or ControllerConfig::camera; InvalidArgument for a
   reference image too small (see docs/photometric.md).
 */
