@@ -218,5 +218,36 @@ TEST(SimulatedServo, DefaultsConvergeOnTheTabletop)
   EXPECT_TRUE(scorer.score().strictSuccess);
 }
 
+// The final stage on the points (FinalStage::Points), the tabletops' setting: on the second arrangement, from two
+// look-at starts that settled 0.52 and 0.56 mm off without it in the benchmark, the run ends nearer the goal with
+// the stage than with the moments alone (0.07 against 0.17 mm and 0.03 against 0.18 mm when measured), within the
+// strict rule.
+TEST(SimulatedServo, TheFinalStageEndsNearerOnTheSecondTabletop)
+{
+  SimulatedServoSpec spec;
+  spec.scene = sim::SceneSpec{"tabletop_b", "", "", sim::RenderOptions{640, 480, false, 2000}};
+  SimulatedServo servo(spec);
+  for (const sim::Displacement &start : {sim::Displacement{-444.06, -185.06, -1.30, -19.17, 38.46, -77.37},
+                                         sim::Displacement{-127.48, -408.13, 22.77, -42.78, 14.21, -113.48}}) {
+    double finalMm[2] = {0.0, 0.0};
+    for (control::FinalStage stage : {control::FinalStage::None, control::FinalStage::Points}) {
+      control::ControllerConfig config = control::configFor(control::Method::parse("decoupled:full"), {});
+      config.dof = 6;
+      config.finalStage = stage;
+      const auto controller = servo.makeController(config);
+      control::LoopOptions options;
+      options.maxIterations = 200;
+      control::RunScorer scorer;
+      const control::LoopOutcome o = servo.run(start, *controller, options, {&scorer});
+      EXPECT_EQ(o.reason, control::StopReason::Settled) << o.message;
+      finalMm[static_cast<int>(stage)] = 1e3 * scorer.score().finalTranslation;
+      if (stage == control::FinalStage::Points) {
+        EXPECT_TRUE(scorer.score().strictSuccess) << finalMm[1] << " mm";
+      }
+    }
+    EXPECT_LT(finalMm[1], finalMm[0]) << "with the stage " << finalMm[1] << " mm, alone " << finalMm[0] << " mm";
+  }
+}
+
 } // namespace
 } // namespace siftvs::experiments
