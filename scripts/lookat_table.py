@@ -3,7 +3,8 @@
 
 Usage: lookat_table.py --results DIR [--out FILE.md]
 DIR holds `clean/` and `vitvs/` (every method on the same starts, clean and with ViT-VS's
-perturbation) and, optionally, `ablation_<part>/` (each part of the perturbation alone). Printed:
+perturbation) and, optionally, `ablation_<part>/` (each part of the perturbation alone), and optionally `clean_point_stage/` and `vitvs_point_stage/` (the
+SIFT-moment scheme with `--final-stage points`, a row of its own above the others). Printed:
 1. method x clean/perturbed x the three success rules (strict 0.5 mm / 0.5 deg, ViT-VS's, CNS's),
    each as successes/starts with its Wilson 95 % interval, and the perturbed run's final translation
    over its strict successes (median / worst, mm);
@@ -22,6 +23,8 @@ import sys
 #: the ablation's directories, in the perturbation's order
 ABLATION = [("ablation_erase", "random erasing"), ("ablation_brightness-contrast", "brightness and contrast"),
             ("ablation_static-noise", "static noise")]
+#: the runs of the SIFT-moment scheme with the final stage on the points (the tabletops' setting), when present
+STAGE = ("clean_point_stage", "vitvs_point_stage")
 RULES = [("strict", "strict"), ("vitvs", "ViT-VS"), ("cns", "CNS")]
 
 
@@ -48,15 +51,15 @@ def strict_final_mm(rows, method):
     return [float(r["final_t_mm"]) for r in rows if r["method"] == method and r["strict_success"] == "1"]
 
 
-def main_table(clean, perturbed):
-    """Markdown lines of table 1."""
+def main_table(clean, perturbed, label=""):
+    """Markdown lines of table 1, each method's name followed by \p label."""
     header = ["method"] + [f"clean: {name}" for _, name in RULES] + [f"perturbed: {name}" for _, name in RULES]
     header.append("perturbed: final mm of the strict successes, median / worst")
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for method, agg in clean[0].items():
         if method not in perturbed[0]:
             continue
-        cells = [f"`{method}`"] + [score(agg, rule) for rule, _ in RULES]
+        cells = [f"`{method}`{label}"] + [score(agg, rule) for rule, _ in RULES]
         cells += [score(perturbed[0][method], rule) for rule, _ in RULES]
         final = strict_final_mm(perturbed[1], method)
         cells.append(f"{statistics.median(final):.2f} / {max(final):.2f}" if final else "-")
@@ -103,6 +106,9 @@ def main(argv):
         print(f"lookat_table.py: {args.results} needs clean/results.json and vitvs/results.json", file=sys.stderr)
         return 2
     lines = main_table(clean, perturbed)
+    stage = [load(os.path.join(args.results, name)) for name in STAGE]
+    if all(stage):  # the scene's setting first, below the header
+        lines[2:2] = main_table(*stage, label=" with `--final-stage points`")[2:]
     ablation = ablation_table(args.results)
     if ablation:
         lines += [""] + ablation
