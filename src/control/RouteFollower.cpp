@@ -82,6 +82,7 @@ public:
     ControllerTimings lastTimings() const override { return m_impl.m_timings; }
     double gain() const override { return m_impl.gain(); }
     bool maySettle() const override { return !m_impl.hasNext(); } // only at the goal view
+    void startRun() override { m_impl.reset(); }
 
   private:
     Impl &m_impl;
@@ -124,6 +125,11 @@ public:
     m_waited = 0;
     m_nextMatched = false;
     m_views.reset();
+    for (const std::unique_ptr<TwistController> &c : m_controllers) {
+      if (c) {
+        c->startRun(); // what a leg's controller kept from the last run (a final stage taken) goes too
+      }
+    }
   }
 
   //! The first image: candidates, the route, the controllers on it.

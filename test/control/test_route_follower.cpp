@@ -81,7 +81,9 @@ public:
   {}
 
   int calls = 0;
+  int runsStarted = 0; //!< startRun() calls
 
+  void startRun() override { ++runsStarted; }
   const vpColVector &computeControlLaw(const Correspondences &c) override
   {
     EXPECT_DOUBLE_EQ(c.at(0).current.x, static_cast<double>(m_view));
@@ -173,8 +175,15 @@ TEST(RouteFollower, LocalizesOncePerRunAndFollowsThePlannedRoute)
   }
   EXPECT_EQ(f.handOvers()[0].start, 1); // near from the first twist, the next view matched from the second
   EXPECT_EQ(fx.factoryCalls, 3);
-  // a second run localizes again and reuses the controllers
+  // a second run localizes again and reuses the controllers, each told that a new run starts (a final stage
+  // taken in the last run is not kept)
+  for (const auto &[view, c] : fx.made) {
+    EXPECT_EQ(c->runsStarted, 0) << view;
+  }
   f.reset();
+  for (const auto &[view, c] : fx.made) {
+    EXPECT_EQ(c->runsStarted, 1) << view;
+  }
   drive(f, 5);
   EXPECT_EQ(fx.views.localizations, 2);
   EXPECT_EQ(fx.factoryCalls, 3);
@@ -333,6 +342,13 @@ TEST(RouteFollower, RunsInTheServoLoopToTheGoal)
   EXPECT_EQ(outcome.reason, StopReason::Settled) << outcome.message;
   EXPECT_EQ(f.currentView(), 0u);
   EXPECT_EQ(f.handOvers().size(), 2u);
+  // the loop's next run starts the follower anew, its legs' controllers with it
+  const LoopOutcome again = loop.run();
+  EXPECT_EQ(again.reason, StopReason::Settled) << again.message;
+  EXPECT_EQ(fx.views.localizations, 2);
+  for (const auto &[view, c] : fx.made) {
+    EXPECT_EQ(c->runsStarted, 1) << view; // made fresh in the first run, told at the second's start
+  }
 }
 
 
