@@ -70,7 +70,7 @@ namespace siftvs::control
 enum class FinalStage
 {
   None,  //!< the moment features all the way (the paper's method)
-  Points //!< point IBVS over every correspondence once they are all near their desired positions
+  Points //!< point IBVS over every correspondence once their median distance to the desired positions is small
 };
 
 } // namespace siftvs::control
@@ -166,9 +166,9 @@ struct ControllerConfig
 
 /*!
   \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments,
-  photometric) run as a ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one controller, feature gains, a
-  depth model other than Z*, robust means, the depth feature, a final stage) go back to their defaults for them; the
-  SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain, kPhotometricGain (set
+  photometric) run as a ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one
+  controller, feature gains, a depth model other than Z*, robust means, the depth feature, a final stage) go back
+  to their defaults for them; the SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain, kPhotometricGain (set
   ControllerConfig::gain afterwards to tune it). The one place that says what each method takes.
 */
 ControllerConfig configFor(const Method &method, ControllerConfig config);
@@ -178,9 +178,9 @@ ControllerConfig configFor(const Method &method, ControllerConfig config);
   \throw siftvs::Exception InvalidArgument for a dof other than 4 or 6, a non-positive gain, depth
   or limit, DepthMode::UserPlane (no plane in a configuration), or one-to-one, feature gains, a
   depth mode other than Z*, robust means, a depth feature or a final stage other than the default on a ViSP
-  baseline (a configuration that configFor() would change), and a finalStageError that is not finite and > 0; NotInitialized for a desiredDepth not set, and for
-  photometric without ControllerConfig::referenceImage or ControllerConfig::camera; InvalidArgument for a
-  reference image too small (see docs/photometric.md).
+  baseline (a configuration that configFor() would change), and a finalStageError that is not finite and > 0;
+  NotInitialized for a desiredDepth not set, and for photometric without ControllerConfig::referenceImage or
+  ControllerConfig::camera; InvalidArgument for a reference image too small (see docs/photometric.md).
 */
 std::unique_ptr<TwistController> makeController(const ControllerConfig &config);
 
