@@ -168,8 +168,8 @@ struct ControllerConfig
   \brief \p config for \p method, as makeController() accepts it: the ViSP baselines (points, moments,
   photometric) run as a ViSP user writes them, so the settings of the SIFT-moment schemes (the one-to-one
   controller, feature gains, a depth model other than Z*, robust means, the depth feature, a final stage) go back
-  to their defaults for them; the SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain, kPhotometricGain (set
-  ControllerConfig::gain afterwards to tune it). The one place that says what each method takes.
+  to their defaults for them; the SIFT-moment schemes keep every setting. The photometric method gets ViSP's gain,
+  kPhotometricGain (set ControllerConfig::gain afterwards to tune it). The one place that says what each method takes.
 */
 ControllerConfig configFor(const Method &method, ControllerConfig config);
 
