@@ -105,7 +105,8 @@ public:
   RouteFollower(const RouteFollower &) = delete;
   RouteFollower &operator=(const RouteFollower &) = delete;
 
-  //! Starts a new run: the next image is localized again and a new route planned.
+  //! Starts a new run: the next image is localized again and a new route planned, and every leg's controller made so
+  //! far is told (TwistController::startRun). ServoLoop::run() does this through controller().startRun().
   void reset();
 
   //! The Observer ServoLoop takes: each call captures an image and matches the route's view(s).
