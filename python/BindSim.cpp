@@ -131,14 +131,16 @@ siftvs.ServoLoop; render(wMc) gives the grey image seen from a pose. Render from
           "cdMc: the camera in the reference camera frame, by the simulator (for scoring only).")
       .def(
           "make_controller",
-          [](const SimulatedServo &s, const std::string &method, int dof) {
+          [](const SimulatedServo &s, const std::string &method, int dof, const std::string &finalStage) {
             control::ControllerConfig config;
             config.method = control::Method::parse(method);
             config.dof = dof;
+            config.finalStage = parseName<control::FinalStage>(finalStage);
             return s.makeController(config);
           },
-          py::arg("method"), py::kw_only(), py::arg("dof"),
-          "The controller of a method with this scene's Z* (and, for 'photometric', its reference image and camera).")
+          py::arg("method"), py::kw_only(), py::arg("dof"), py::arg("final_stage") = "none",
+          "The controller of a method with this scene's Z* (and, for 'photometric', its reference image and camera); "
+          "final_stage 'points' for a scene with relief (a SIFT-moment scheme only).")
       .def(
           "look_at_starts",
           [](SimulatedServo &s, std::size_t count, std::uint64_t seed, std::array<double, 3> box, int circles,

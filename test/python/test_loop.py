@@ -98,3 +98,21 @@ def test_a_robots_refusal_stops_the_loop(sim, start_pose):
     outcome = siftvs.ServoLoop(Camera(sim, arm), controller, arm).run()
     assert outcome.reason == "robot limit"
     assert "joint 3 jammed" in outcome.message
+
+
+def test_the_final_stage_on_a_tabletop():
+    # the setting for relief: from a second-tabletop start that settles 0.18 mm off with the moments alone, the
+    # run with the final stage on the points ends nearer (0.03 mm when measured) and within the strict rule
+    table = siftvs.sim.Simulation("tabletop_b")
+    start = np.array([-127.48, -408.13, 22.77, -42.78, 14.21, -113.48])
+    finals = {}
+    for stage in ("none", "points"):
+        table.move_to_start(start)
+        loop = siftvs.ServoLoop(table.observer, table.make_controller("decoupled:full", dof=6, final_stage=stage),
+                                table.robot, max_iterations=200)
+        assert loop.run().settled
+        finals[stage] = 1e3 * np.linalg.norm(table.ground_truth()[:3, 3])
+    assert finals["points"] < 0.5
+    assert finals["points"] < finals["none"], finals
+    with pytest.raises(siftvs.Error):
+        table.make_controller("points", dof=6, final_stage="points")
