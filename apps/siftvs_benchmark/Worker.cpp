@@ -154,8 +154,7 @@ std::optional<RunRow> Worker::run(const PreparedStart &start, std::size_t method
   }
   control::TwistController *controller = m_controllers[method].get();
   control::RouteFollower *route = m_routes.empty() ? nullptr : m_routes[method].get();
-  if (route != nullptr) {
-    route->reset();
+  if (route != nullptr) { // the loop's run starts it anew (TwistController::startRun resets the follower)
     observer = &route->observer();
     controller = &route->controller();
   }

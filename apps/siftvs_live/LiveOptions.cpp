@@ -44,8 +44,9 @@ void addOptions(CLI::App &app, LiveSettings &s)
   app.add_option("--dof", s.dof, "4 (v_x, v_y, v_z, omega_z) or 6")->check(siftvs::apps::oneOf({4, 6}));
   app.add_option("--gain", s.gain, "lambda, 1/s (default: the method's)")->check(siftvs::apps::above(0.0));
   app.add_option("--final-stage", s.finalStage,
-                 "SIFT-moment schemes near the goal: none or points (point IBVS once the matches are within about "
-                 "5 px of their reference positions; for a target with relief, docs/tabletop.md)")
+                 "SIFT-moment schemes near the goal: none or points (point IBVS once the matches' median distance to "
+                 "their reference positions is below 0.01 in normalized coordinates, 5 px at f = 500 px; for a "
+                 "target with relief, docs/tabletop.md)")
       ->transform(siftvs::apps::choices<control::FinalStage>());
   app.add_option("--desired-depth", s.desiredDepth,
                  "Z*: the target's depth along the optical axis at the reference pose, m (0.6 with --simulate)")

@@ -19,6 +19,12 @@ siftvs_program_refuses(servo_dof siftvs_servo "--dof must be 4 or 6, got '5'"
   --scene free --dof 5 --method decoupled:full --initial "0 0 0 0 0 0")
 siftvs_program_refuses(servo_unknown siftvs_servo "not expected: --bogus"
   --scene free --dof 6 --method decoupled:full --initial "0 0 0 0 0 0" --out x --bogus)
+siftvs_program_refuses(servo_final_stage siftvs_servo "--final-stage must be none or points, got 'ibvs'"
+  --scene free --dof 6 --method decoupled:full --initial "0 0 0 0 0 0" --final-stage ibvs)
+siftvs_program_refuses(servo_final_stage_error siftvs_servo "--final-stage-error must be above 0, got 0"
+  --scene free --dof 6 --method decoupled:full --initial "0 0 0 0 0 0" --final-stage-error 0)
+siftvs_program_refuses(live_final_stage siftvs_live "--final-stage must be none or points, got 'ibvs'"
+  --video a%03d.png --final-stage ibvs)
 siftvs_program_refuses(live_downscale siftvs_live "--downscale must be between 0.05 and 1, got 3"
   --video a%03d.png --downscale 3)
 siftvs_program_refuses(live_unknown siftvs_live "not expected: --bogus" --video a%03d.png --bogus)

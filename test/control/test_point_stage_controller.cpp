@@ -169,7 +169,7 @@ double finalErrorWithBiasedReference(TwistController &controller, const Syntheti
 // the reason for the stage, measured: with a fixed error on every reference point the six moment features settle
 // where those errors, weighed by each feature, cancel, point IBVS where the points fit best. On a point set off the
 // optical axis, as the tabletop's matches spread unevenly over the goal and its neighbours, the loop ends nearer the
-// goal with the stage (median of 20 starts: 0.46 against 0.76 mm when measured; on a centred set the two end alike)
+// goal with the stage (median of 20 starts: 0.46 against 0.76 mm when measured)
 TEST(PointStageController, EndsNearerThanTheMomentsAloneOnAnUnevenSetWithReferenceErrors)
 {
   SceneOptions options;

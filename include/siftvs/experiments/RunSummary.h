@@ -27,10 +27,10 @@ nlohmann::json perturbationsJson(const Perturbations &p);
   scene, camera, texture, width, height, render_quality, perturbations, reference (the reference pose moved
   from the scene's: [dx, dy, dz] mm, [rx, ry, rz] deg), sift {octave_layers, max_features, downscale},
   min_matches, geometry, full_matcher, estimator, tracking, refine; the controller's dof, gain, feature_gains,
-  depth, robust, depth_feature, final_stage, final_stage_error, max_linear_m_s, max_angular_rad_s; the loop's max_iterations, period_s,
-  settle_mm, settle_deg, settle_window, settle_spread, safety_max_linear_m_s, safety_max_angular_rad_s.
-  Enum values are their names (EnumNames.h), which the programs' flags accept back. The method is not
-  included: a program adds "method" or "methods".
+  depth, robust, depth_feature, final_stage, final_stage_error, max_linear_m_s, max_angular_rad_s; the loop's
+  max_iterations, period_s, settle_mm, settle_deg, settle_window, settle_spread, safety_max_linear_m_s,
+  safety_max_angular_rad_s. Enum values are their names (EnumNames.h), which the programs' flags accept back. The
+  method is not included: a program adds "method" or "methods".
 */
 nlohmann::json settingsJson(const SimulatedServoSpec &servo, const control::ControllerConfig &controller,
                             const control::LoopOptions &loop);
